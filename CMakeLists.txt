@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.18)
+project(pcsd VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asked for something else (never override an explicit choice).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PCSD_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(PCSD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(PCSD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spectra REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# CTest must be included before any optional package that may cache BUILD_TESTING (CGAL 5.5 does).
+if(PCSD_BUILD_TESTS)
+  include(CTest)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(PcsdModule)
+
+if(PCSD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Stages depend on core, the pipeline on the stages, the app on the pipeline.
+add_subdirectory(modules/core)
+add_subdirectory(modules/metrics)
+add_subdirectory(modules/sampling)
+add_subdirectory(modules/similarity)
+add_subdirectory(modules/laplacian)
+add_subdirectory(modules/shrinkage)
+add_subdirectory(modules/aggregation)
+add_subdirectory(modules/baselines)
+add_subdirectory(modules/pipeline)
+add_subdirectory(apps)
+
+if(PCSD_BUILD_TESTS AND BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PCSD_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,193 @@
+// pcsd — the command line. Exit codes: 0 ok, 2 usage or config error, 3 input/output file error,
+// 1 internal error. Every error is one line on stderr; an output file is complete or not written.
+#include "pcsd/core/io.hpp"
+#include "pcsd/core/parallel.hpp"
+#include "pcsd/metrics/evaluate.hpp"
+#include "pcsd/metrics/noise.hpp"
+#include "pcsd/pipeline/run_config.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace pcsd;
+
+constexpr int kExitUsage = 2;
+constexpr int kExitInput = 3;
+constexpr int kExitInternal = 1;
+
+struct Options {
+  std::string input, output, config_file, reference;
+  std::vector<std::string> sets;
+  int threads = default_thread_count();
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  bool quiet = false, json = false, align = false, relative = false;
+  double sigma = 0.0;
+};
+
+void add_config_options(CLI::App* cmd, Options& o) {
+  cmd->add_option("--config", o.config_file, "YAML config file (default: built-in defaults)");
+  cmd->add_option("--set", o.sets, "override a config key: --set key.path=value (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+std::vector<std::string> assignments(const Options& o) {
+  std::vector<std::string> all = o.sets;
+  if (o.seed_given) all.push_back("seed=" + std::to_string(o.seed));
+  return all;
+}
+
+void check_finite_output(const Points& in, const Points& out) {
+  PCSD_CHECK(out.size() == in.size(), "a denoiser must return one point per input point");
+  for (const Vec3& p : out) PCSD_CHECK(p.allFinite(), "a denoiser returned a non-finite point");
+}
+
+int run_denoise(const Options& o) {
+  const RunConfig config = RunConfig::load(o.config_file, assignments(o));
+  const Cloud cloud = io::read_cloud(o.input);
+  io::check_output_path(o.output);
+  RunSummary summary;
+  summary.set("input", o.input);
+  summary.set("points", static_cast<long long>(cloud.size()));
+  summary.set("method", config.method);
+  summary.set("threads", static_cast<long long>(o.threads));
+  const RunContext ctx = config.context(o.threads, &summary);
+  summary.set("sigma", config.noise.sigma.automatic ? std::string("auto") : fmt::format("{}", ctx.sigma));
+  Points out;
+  {
+    StageTimer total(&summary, "total");
+    out = config.make_denoiser()->denoise(cloud, ctx);
+  }
+  check_finite_output(cloud.points, out);
+  io::write_cloud(o.output, Cloud{std::move(out), {}});
+  summary.set("output", o.output);
+  if (o.json) fmt::print("{}", summary.to_json());
+  else if (!o.quiet) fmt::print(stderr, "{}", summary.to_text());
+  return 0;
+}
+
+int run_noise(const Options& o) {
+  if (!(o.sigma > 0.0) || !std::isfinite(o.sigma)) throw UsageError("--sigma must be a positive number");
+  const Cloud cloud = io::read_cloud(o.input);
+  io::check_output_path(o.output);
+  const double sigma = o.relative ? o.sigma * BoundingBox::of(cloud.points).largest_side() : o.sigma;
+  io::write_cloud(o.output, Cloud{add_gaussian_noise(cloud.points, sigma, o.seed), {}});
+  if (!o.quiet) fmt::print(stderr, "added Gaussian noise, sigma = {} (absolute), seed {}\n", sigma, o.seed);
+  return 0;
+}
+
+int run_eval(const Options& o) {
+  const Mesh reference = io::read_mesh(o.reference);
+  const Cloud cloud = io::read_cloud(o.input);
+  EvalOptions options;
+  options.align = o.align;
+  options.threads = o.threads;
+  const ErrorReport r = evaluate(cloud.points, reference, options);
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["points"] = r.points;
+    j["mse"] = r.mse;
+    j["medsq"] = r.medsq;
+    j["mean_distance"] = r.mean_distance;
+    j["chamfer"] = r.chamfer;
+    j["hausdorff"] = r.hausdorff;
+    j["aligned"] = r.aligned;
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("points         {}\n", r.points);
+    fmt::print("mse            {:.4e}{}\n", r.mse, r.aligned ? "  (after rigid alignment, eq. 11)" : "");
+    fmt::print("medsq          {:.4e}\n", r.medsq);
+    fmt::print("mean_distance  {:.4e}\n", r.mean_distance);
+    fmt::print("chamfer        {:.4e}  (mean of both directions' mean unsquared distance)\n", r.chamfer);
+    fmt::print("hausdorff      {:.4e}\n", r.hausdorff);
+  }
+  return 0;
+}
+
+int run_config_show(const Options& o) {
+  const RunConfig config = RunConfig::load(o.config_file, assignments(o));
+  fmt::print("{}", config::emit(config.to_yaml()));
+  return 0;
+}
+
+int error(int code, const std::string& message) {
+  std::string line = message;
+  for (char& c : line)
+    if (c == '\n') c = ' ';
+  fmt::print(stderr, "pcsd: error: {}\n", line);
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"pcsd: patch-collaborative spectral point-cloud denoising (Rosman, Dubrovina, Kimmel 2013)"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help for every command");
+
+  auto* denoise = app.add_subcommand("denoise", "denoise a point cloud");
+  denoise->add_option("input", o.input, "input cloud (.ply, .xyz, .pwn, .off)")->required();
+  denoise->add_option("-o,--output", o.output, "output cloud (.ply, .xyz, .off)")->required();
+  add_config_options(denoise, o);
+  denoise->add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  denoise->add_option("--seed", o.seed, "seed of every random choice (sets the config key `seed`)")
+      ->each([&](const std::string&) { o.seed_given = true; });
+  denoise->add_flag("--quiet", o.quiet, "print nothing on success");
+  denoise->add_flag("--json", o.json, "print the run summary as JSON on stdout");
+
+  auto* noise = app.add_subcommand("noise", "add i.i.d. Gaussian noise to each coordinate");
+  noise->add_option("input", o.input, "clean cloud or mesh (its vertices)")->required();
+  noise->add_option("-o,--output", o.output, "noisy cloud")->required();
+  noise->add_option("--sigma", o.sigma, "noise std (absolute units, or a fraction of the largest bounding-box side with --relative)")
+      ->required();
+  noise->add_flag("--relative", o.relative, "sigma is relative to the bounding box's largest side");
+  noise->add_option("--seed", o.seed, "noise seed");
+  noise->add_flag("--quiet", o.quiet, "print nothing on success");
+
+  auto* eval = app.add_subcommand("eval", "error of a cloud against a reference mesh");
+  eval->add_option("--reference", o.reference, "reference mesh (.off or .ply with faces)")->required();
+  eval->add_option("--input", o.input, "cloud to evaluate")->required();
+  eval->add_flag("--align", o.align, "minimise over a rigid motion first (eq. 11)");
+  eval->add_flag("--json", o.json, "print JSON");
+  eval->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 4096));
+
+  auto* config_cmd = app.add_subcommand("config", "configuration tools");
+  config_cmd->require_subcommand(1);
+  auto* show = config_cmd->add_subcommand("show", "print the resolved configuration (defaults filled in)");
+  add_config_options(show, o);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return error(kExitUsage, std::string(e.what()) + " (see pcsd --help)");
+  }
+
+  try {
+    if (denoise->parsed()) return run_denoise(o);
+    if (noise->parsed()) return run_noise(o);
+    if (eval->parsed()) return run_eval(o);
+    if (show->parsed()) return run_config_show(o);
+    return error(kExitUsage, "no command given (see pcsd --help)");
+  } catch (const ConfigError& e) {
+    return error(kExitUsage, e.what());
+  } catch (const UsageError& e) {
+    return error(kExitUsage, e.what());
+  } catch (const InputError& e) {
+    return error(kExitInput, e.what());
+  } catch (const std::bad_alloc&) {
+    return error(kExitInternal, "out of memory");
+  } catch (const std::exception& e) {
+    return error(kExitInternal, std::string("internal error: ") + e.what());
+  }
+}

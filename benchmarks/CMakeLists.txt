@@ -1,0 +1,5 @@
+add_executable(pcsd_bench bench_core.cpp)
+target_include_directories(pcsd_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(pcsd_bench PRIVATE pcsd::pipeline pcsd::metrics benchmark::benchmark_main)
+pcsd_set_warnings(pcsd_bench)
+set_target_properties(pcsd_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

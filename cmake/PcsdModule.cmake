@@ -1,0 +1,22 @@
+# Warnings per target, not global flags (no -march=native: binaries must run on any x86-64).
+function(pcsd_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+endfunction()
+
+# pcsd_add_module(<name> [SOURCES ...] [DEPS ...])
+# One library per module folder: include/ is public, src/ private; alias pcsd::<name>.
+function(pcsd_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  set(target pcsd_${name})
+  if(ARG_SOURCES)
+    add_library(${target} STATIC ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS})
+    pcsd_set_warnings(${target})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(pcsd::${name} ALIAS ${target})
+endfunction()

@@ -1,0 +1,1 @@
+pcsd_add_module(aggregation DEPS pcsd::core)

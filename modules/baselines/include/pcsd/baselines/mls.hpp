@@ -1,0 +1,40 @@
+#pragma once
+/// Moving least squares (Levin 1998; as in PCL's MovingLeastSquares with a polynomial fit): at each point,
+/// a weighted local plane, then a weighted quadratic height field over it; the point is projected onto
+/// the fitted surface. The paper's pilot estimate (Algorithm 1, step 1) and one of its baselines.
+#include "pcsd/core/config.hpp"
+#include "pcsd/core/denoiser.hpp"
+
+#include <string>
+
+namespace pcsd {
+
+class MlsDenoiser : public Denoiser {
+ public:
+  struct Params {
+    std::string neighbourhood = "radius";
+    double radius = 4.0;
+    std::string radius_units = "spacing";
+    int k = 30;
+    int order = 2;
+    int iterations = 1;
+    template <class V>
+    void visit(V& v) {
+      using namespace config;
+      v("neighbourhood", neighbourhood, "neighbours within `radius`, or the `k` nearest", one_of({"radius", "knn"}));
+      v("radius", radius, "neighbourhood radius and Gaussian weight width h (weight exp(-d²/h²))", positive());
+      v("radius_units", radius_units, "`spacing`: radius × median point spacing; `absolute`: model units",
+        one_of({"spacing", "absolute"}));
+      v("k", k, "neighbour count when neighbourhood = knn (h = distance to the k-th)", at_least(3));
+      v("order", order, "1: project on the local plane; 2: on a quadratic height field over it", between(1, 2));
+      v("iterations", iterations, "times the projection is repeated on its own output", between(1, 100));
+    }
+  };
+  explicit MlsDenoiser(const Params& params) : params_(params) {}
+  Points denoise(const Cloud& noisy, const RunContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace pcsd

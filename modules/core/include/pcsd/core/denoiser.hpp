@@ -1,0 +1,27 @@
+#pragma once
+/// A whole denoiser: noisy cloud in, one output point per input point out. The collaborative method,
+/// the baselines and the pilot stage (Algorithm 1, step 1) are all Denoisers, chosen by registered name.
+#include "pcsd/core/summary.hpp"
+#include "pcsd/core/types.hpp"
+
+#include <cstdint>
+
+namespace pcsd {
+
+/// What a run needs besides the data: it never changes results except through seed and sigma.
+struct RunContext {
+  int threads = 1;           ///< worker threads (results do not depend on it)
+  std::uint64_t seed = 0;    ///< seed of every random choice of the run
+  double sigma = 0.0;        ///< noise std in absolute units if known (> 0); 0 = unknown
+  RunSummary* summary = nullptr;  ///< where stages record figures (may be null)
+};
+
+class Denoiser {
+ public:
+  static constexpr const char* stage_name = "denoiser";
+  virtual ~Denoiser() = default;
+  /// Returns exactly one finite point per input point, in input order.
+  virtual Points denoise(const Cloud& noisy, const RunContext& context) const = 0;
+};
+
+}  // namespace pcsd

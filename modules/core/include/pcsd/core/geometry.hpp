@@ -1,0 +1,29 @@
+#pragma once
+/// Small geometric helpers used by several stages.
+#include "pcsd/core/kdtree.hpp"
+#include "pcsd/core/types.hpp"
+
+#include <vector>
+
+namespace pcsd {
+
+/// Median over points of the distance to the nearest *distinct* neighbour (duplicates are skipped).
+/// Returns 0 when every point coincides. This is the unit of "multiple of the point spacing" settings.
+double median_spacing(const Points& points, const KdTree& tree, int threads);
+
+/// Principal frame of a point set: centroid and axes sorted by decreasing variance, so axes.col(2) is the
+/// normal of the best-fit plane. eigenvalues are the (weighted) variances along those axes.
+struct Frame {
+  Vec3 centroid = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();  ///< right-handed: col(2) = col(0) × col(1)
+  Vec3 eigenvalues = Vec3::Zero();
+};
+
+/// PCA of the points selected by `indices` (all points when indices is empty), optionally weighted.
+Frame principal_frame(const Points& points, const std::vector<Index>& indices = {},
+                      const std::vector<double>& weights = {});
+
+/// The median of a vector (copied, not reordered in place). Empty → 0.
+double median(std::vector<double> values);
+
+}  // namespace pcsd

@@ -1,0 +1,72 @@
+#include "pcsd/core/geometry.hpp"
+
+#include "pcsd/core/parallel.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcsd {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  return 0.5 * (lower + upper);
+}
+
+double median_spacing(const Points& points, const KdTree& tree, int threads) {
+  if (points.size() < 2) return 0.0;
+  // Distances below this count as duplicates; relative to the cloud's size so it is scale-free.
+  const double tiny = 1e-12 * std::max(1.0, BoundingBox::of(points).diagonal());
+  std::vector<double> nearest(points.size(), -1.0);
+  parallel_for(
+      points.size(), threads,
+      [&](std::size_t i) {
+        std::vector<Neighbor> nn;
+        for (std::size_t k = 8;; k *= 4) {
+          tree.knn(points[i], k, nn);
+          for (const Neighbor& n : nn)
+            if (n.dist2 > tiny * tiny) {
+              nearest[i] = std::sqrt(n.dist2);
+              return;
+            }
+          if (nn.size() < k) return;  // every other point is a duplicate of this one
+        }
+      },
+      256);
+  nearest.erase(std::remove(nearest.begin(), nearest.end(), -1.0), nearest.end());
+  return median(std::move(nearest));
+}
+
+Frame principal_frame(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights) {
+  const std::size_t n = indices.empty() ? points.size() : indices.size();
+  auto point = [&](std::size_t i) -> const Vec3& { return indices.empty() ? points[i] : points[indices[i]]; };
+  auto weight = [&](std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
+  Frame frame;
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    frame.centroid += weight(i) * point(i);
+    total += weight(i);
+  }
+  if (!(total > 0.0)) return frame;
+  frame.centroid /= total;
+  Mat3 cov = Mat3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = point(i) - frame.centroid;
+    cov.noalias() += weight(i) * d * d.transpose();
+  }
+  cov /= total;
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);  // ascending eigenvalues
+  frame.axes.col(0) = eig.eigenvectors().col(2);
+  frame.axes.col(1) = eig.eigenvectors().col(1);
+  frame.axes.col(2) = frame.axes.col(0).cross(frame.axes.col(1));
+  frame.eigenvalues = Vec3(eig.eigenvalues()(2), eig.eigenvalues()(1), eig.eigenvalues()(0));
+  return frame;
+}
+
+}  // namespace pcsd

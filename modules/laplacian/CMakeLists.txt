@@ -1,0 +1,1 @@
+pcsd_add_module(laplacian DEPS pcsd::core)

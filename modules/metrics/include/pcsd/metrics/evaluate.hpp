@@ -1,0 +1,42 @@
+#pragma once
+/// Error figures of a denoised cloud against the reference surface (paper, Section 3).
+#include "pcsd/core/types.hpp"
+#include "pcsd/metrics/mesh_distance.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace pcsd {
+
+struct EvalOptions {
+  bool align = false;  ///< minimise over a rigid motion first (eq. 11), by ICP against the surface
+  int threads = 1;
+  /// Surface samples for the surface → points half of Chamfer and Hausdorff; 0 = max(10000, points).
+  std::size_t surface_samples = 0;
+};
+
+struct ErrorReport {
+  std::size_t points = 0;
+  double mse = 0.0;            ///< eq. (11): mean squared point-to-surface distance
+  double medsq = 0.0;          ///< median of the same squared distances
+  double mean_distance = 0.0;  ///< mean (unsquared) point-to-surface distance
+  /// ½ (mean_p d(p, S) + mean_s d(s, P)), unsquared; s = area-uniform samples of S (fixed seed).
+  double chamfer = 0.0;
+  double hausdorff = 0.0;      ///< max(max_p d(p, S), max_s d(s, P))
+  bool aligned = false;
+  RigidTransform alignment;    ///< applied to the points before measuring (identity unless aligned)
+};
+
+/// Squared distance of every point to the surface.
+std::vector<double> squared_distances(const Points& points, const MeshDistance& surface, int threads);
+
+/// Rigid motion minimising the mean squared distance of the points to the surface (point-to-point ICP
+/// on closest surface points; starts at identity, never increases the error).
+RigidTransform align_to_surface(const Points& points, const MeshDistance& surface, int threads);
+
+ErrorReport evaluate(const Points& points, const Mesh& reference, const EvalOptions& options = {});
+
+/// n points uniformly distributed over the mesh's area, deterministic for a seed.
+Points sample_surface(const Mesh& mesh, std::size_t n, std::uint64_t seed);
+
+}  // namespace pcsd

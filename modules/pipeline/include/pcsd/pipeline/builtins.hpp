@@ -1,0 +1,5 @@
+#pragma once
+namespace pcsd {
+/// Registers every built-in stage implementation and denoiser (idempotent, thread-safe).
+void register_builtins();
+}  // namespace pcsd

@@ -1,0 +1,18 @@
+#pragma once
+/// Shrinkage of the spectral coefficients of one coordinate function (eqs. 3–5 and 10).
+#include <Eigen/Core>
+
+namespace pcsd {
+
+class Shrinkage {
+ public:
+  static constexpr const char* stage_name = "shrinkage";
+  virtual ~Shrinkage() = default;
+  /// Shrinks `noisy` (coefficients of the noisy function, eq. 3). `oracle` holds the coefficients of a
+  /// previous estimate (phase II) or is null; `sigma` is the noise std of one coefficient.
+  virtual Eigen::VectorXd apply(const Eigen::VectorXd& noisy, const Eigen::VectorXd* oracle, double sigma) const = 0;
+  /// Whether apply() needs the oracle (Wiener filtering does).
+  virtual bool needs_oracle() const { return false; }
+};
+
+}  // namespace pcsd

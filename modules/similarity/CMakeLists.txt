@@ -1,0 +1,1 @@
+pcsd_add_module(similarity DEPS pcsd::core)

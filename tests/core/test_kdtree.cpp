@@ -1,0 +1,113 @@
+#include "pcsd/core/geometry.hpp"
+#include "pcsd/core/kdtree.hpp"
+#include "pcsd/core/parallel.hpp"
+#include "pcsd/core/random.hpp"
+#include "support/shapes.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+using namespace pcsd;
+
+namespace {
+std::vector<Neighbor> brute_knn(const Points& pts, const Vec3& q, std::size_t k) {
+  std::vector<Neighbor> all;
+  for (std::size_t i = 0; i < pts.size(); ++i) all.push_back({static_cast<Index>(i), (pts[i] - q).squaredNorm()});
+  std::sort(all.begin(), all.end(), [](auto& a, auto& b) { return a.dist2 < b.dist2 || (a.dist2 == b.dist2 && a.index < b.index); });
+  all.resize(std::min(k, all.size()));
+  return all;
+}
+}  // namespace
+
+TEST_CASE("kd-tree queries match brute force", "[kdtree]") {
+  Rng rng(11);
+  Points pts(2000);
+  for (auto& p : pts) p = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+  for (int i = 0; i < 50; ++i) pts.push_back(pts[static_cast<std::size_t>(i)]);  // exact duplicates
+  const KdTree tree(pts);
+  std::vector<Neighbor> got;
+  for (int q = 0; q < 200; ++q) {
+    const Vec3 query = q % 2 ? pts[rng.below(pts.size())] : Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    for (std::size_t k : {1, 7, 40}) {
+      tree.knn(query, k, got);
+      const auto want = brute_knn(pts, query, k);
+      REQUIRE(got.size() == want.size());
+      for (std::size_t i = 0; i < k; ++i) CHECK(got[i].dist2 == want[i].dist2);
+    }
+    const double r = 0.02 + 0.1 * rng.uniform();
+    tree.radius(query, r, got);
+    std::vector<Neighbor> want;
+    for (const auto& n : brute_knn(pts, query, pts.size()))
+      if (n.dist2 <= r * r) want.push_back(n);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      CHECK(got[i].index == want[i].index);  // same order: (distance, index)
+      CHECK(got[i].dist2 == want[i].dist2);
+    }
+  }
+  tree.knn(Vec3::Zero(), 10000, got);
+  CHECK(got.size() == pts.size());
+}
+
+TEST_CASE("median spacing skips duplicates and handles degenerate clouds", "[kdtree]") {
+  Points grid;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) grid.emplace_back(0.1 * i, 0.1 * j, 0.0);
+  Points doubled = grid;
+  doubled.insert(doubled.end(), grid.begin(), grid.end());
+  const KdTree t1(grid), t2(doubled);
+  CHECK(median_spacing(grid, t1, 2) == Approx(0.1));
+  CHECK(median_spacing(doubled, t2, 2) == Approx(0.1));
+  const Points same(30, Vec3(1, 2, 3));
+  const KdTree t3(same);
+  CHECK(median_spacing(same, t3, 2) == 0.0);
+  const Points one{Vec3(0, 0, 0)};
+  const KdTree t4(one);
+  CHECK(median_spacing(one, t4, 1) == 0.0);
+}
+
+TEST_CASE("principal frame finds the plane normal, right-handed", "[geometry]") {
+  const Points p = test::plane(500, 1.0, 5);
+  const Frame f = principal_frame(p);
+  CHECK(std::abs(f.axes.col(2).z()) == Approx(1.0));
+  CHECK(f.axes.determinant() == Approx(1.0));
+  CHECK(f.eigenvalues(2) == Approx(0.0).margin(1e-12));
+  CHECK(f.eigenvalues(0) >= f.eigenvalues(1));
+}
+
+TEST_CASE("parallel_for gives the same result for any thread count and reports the lowest error", "[parallel]") {
+  for (int threads : {1, 2, 3, 8}) {
+    std::vector<double> out(1000);
+    parallel_for(out.size(), threads, [&](std::size_t i) { out[i] = std::sqrt(static_cast<double>(i)); }, 7);
+    for (std::size_t i = 0; i < out.size(); ++i) REQUIRE(out[i] == std::sqrt(static_cast<double>(i)));
+    try {
+      parallel_for(100, threads, [&](std::size_t i) {
+        if (i % 30 == 29) throw std::runtime_error("fail " + std::to_string(i));
+      });
+      FAIL("expected an exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()) == "fail 29");
+    }
+  }
+}
+
+TEST_CASE("the random generator is reproducible and normal", "[random]") {
+  Rng a(42), b(42), c(43);
+  CHECK(a.next() == b.next());
+  CHECK(a.next() != c.next());
+  Rng r(7);
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.normal();
+    sum += x, sum2 += x * x;
+  }
+  CHECK(sum / n == Approx(0.0).margin(0.01));
+  CHECK(sum2 / n == Approx(1.0).epsilon(0.01));
+  for (int i = 0; i < 1000; ++i) {
+    const double u = r.uniform();
+    REQUIRE((u >= 0.0 && u < 1.0));
+    REQUIRE(r.below(7) < 7);
+  }
+}
