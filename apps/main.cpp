@@ -46,11 +46,6 @@ std::vector<std::string> assignments(const Options& o) {
   return all;
 }
 
-void check_finite_output(const Points& in, const Points& out) {
-  PCSD_CHECK(out.size() == in.size(), "a denoiser must return one point per input point");
-  for (const Vec3& p : out) PCSD_CHECK(p.allFinite(), "a denoiser returned a non-finite point");
-}
-
 int run_denoise(const Options& o) {
   const RunConfig config = RunConfig::load(o.config_file, assignments(o));
   const Cloud cloud = io::read_cloud(o.input);
@@ -60,14 +55,7 @@ int run_denoise(const Options& o) {
   summary.set("points", static_cast<long long>(cloud.size()));
   summary.set("method", config.method);
   summary.set("threads", static_cast<long long>(o.threads));
-  const RunContext ctx = config.context(o.threads, &summary);
-  summary.set("sigma", config.noise.sigma.automatic ? std::string("auto") : fmt::format("{}", ctx.sigma));
-  Points out;
-  {
-    StageTimer total(&summary, "total");
-    out = config.make_denoiser()->denoise(cloud, ctx);
-  }
-  check_finite_output(cloud.points, out);
+  Points out = denoise(config, cloud, o.threads, &summary);
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);
   if (o.json) fmt::print("{}", summary.to_json());

@@ -1,1 +1,3 @@
-pcsd_add_module(aggregation DEPS pcsd::core)
+pcsd_add_module(aggregation
+  SOURCES src/paper_weights.cpp src/register.cpp
+  DEPS pcsd::core)

@@ -1,1 +1,3 @@
-pcsd_add_module(sampling DEPS pcsd::core)
+pcsd_add_module(sampling
+  SOURCES src/fps.cpp src/register.cpp
+  DEPS pcsd::core)

@@ -1,1 +1,3 @@
-pcsd_add_module(shrinkage DEPS pcsd::core)
+pcsd_add_module(shrinkage
+  SOURCES src/hard_threshold.cpp src/register.cpp src/wiener.cpp
+  DEPS pcsd::core)

@@ -1,1 +1,3 @@
-pcsd_add_module(similarity DEPS pcsd::core)
+pcsd_add_module(similarity
+  SOURCES src/icp.cpp src/quadratic_distance.cpp src/register.cpp
+  DEPS pcsd::core)

@@ -16,9 +16,10 @@ double mse(const Points& p, Dist dist) {
   for (const auto& x : p) s += dist(x) * dist(x);
   return s / static_cast<double>(p.size());
 }
-Points run_mls(const Points& noisy, MlsDenoiser::Params params = {}, int threads = 2) {
+Points run_mls(const Points& noisy, double sigma, MlsDenoiser::Params params = {}, int threads = 2) {
   RunContext ctx;
   ctx.threads = threads;
+  ctx.sigma = sigma;
   return MlsDenoiser(params).denoise(Cloud{noisy, {}}, ctx);
 }
 }  // namespace
@@ -26,31 +27,37 @@ Points run_mls(const Points& noisy, MlsDenoiser::Params params = {}, int threads
 TEST_CASE("MLS reduces the error on a noisy sphere and a noisy plane at least 3x", "[baselines][mls]") {
   const auto sphere_dist = [](const Vec3& x) { return x.norm() - 1.0; };
   const Points sphere = test::noisy(test::sphere(4000, 1.0, 1), 0.01, 2);
-  const double before_s = mse(sphere, sphere_dist), after_s = mse(run_mls(sphere), sphere_dist);
+  const double before_s = mse(sphere, sphere_dist), after_s = mse(run_mls(sphere, 0.01), sphere_dist);
   INFO("sphere " << before_s << " -> " << after_s);
   CHECK(after_s * 3.0 < before_s);
 
   const auto plane_dist = [](const Vec3& x) { return x.z(); };
   const Points plane = test::noisy(test::plane(4000, 2.0, 3), 0.01, 4);
-  const double before_p = mse(plane, plane_dist), after_p = mse(run_mls(plane), plane_dist);
+  const double before_p = mse(plane, plane_dist), after_p = mse(run_mls(plane, 0.01), plane_dist);
   INFO("plane " << before_p << " -> " << after_p);
   CHECK(after_p * 3.0 < before_p);
 
+  SECTION("with the radius in spacing units") {
+    MlsDenoiser::Params spacing;
+    spacing.radius_units = "spacing";
+    spacing.radius = 3.0;
+    CHECK(mse(run_mls(plane, 0.0, spacing), plane_dist) * 3.0 < before_p);
+  }
   SECTION("also with a k-neighbourhood and order 1") {
     MlsDenoiser::Params knn;
     knn.neighbourhood = "knn";
     knn.k = 40;
     knn.order = 1;
-    CHECK(mse(run_mls(plane, knn), plane_dist) * 3.0 < before_p);
+    CHECK(mse(run_mls(plane, 0.01, knn), plane_dist) * 3.0 < before_p);
   }
 }
 
 TEST_CASE("MLS is deterministic across thread counts and keeps degenerate clouds finite", "[baselines][mls]") {
   const Points sphere = test::noisy(test::sphere(2000, 1.0, 5), 0.02, 6);
-  CHECK(run_mls(sphere, {}, 1) == run_mls(sphere, {}, 3));
+  CHECK(run_mls(sphere, 0.02, {}, 1) == run_mls(sphere, 0.02, {}, 3));
   for (const Points& degenerate : {Points(20, Vec3(1, 1, 1)), Points{Vec3(0, 0, 0), Vec3(1, 0, 0)},
                                    [] { Points l; for (int i = 0; i < 50; ++i) l.emplace_back(0.01 * i, 0, 0); return l; }()}) {
-    const Points out = run_mls(degenerate);
+    const Points out = run_mls(degenerate, 0.01);
     REQUIRE(out.size() == degenerate.size());
     for (const auto& p : out) CHECK(p.allFinite());
   }
@@ -59,7 +66,7 @@ TEST_CASE("MLS is deterministic across thread counts and keeps degenerate clouds
 TEST_CASE("MLS lowers the error on fandisk (sigma = 0.01) at least 3x", "[baselines][mls][data]") {
   const Mesh fandisk = io::read_mesh(test::data_file("meshes/fandisk.off"));
   const Points noisy = add_gaussian_noise(fandisk.vertices, 0.01, 1);
-  const double before = evaluate(noisy, fandisk).mse, after = evaluate(run_mls(noisy), fandisk).mse;
+  const double before = evaluate(noisy, fandisk).mse, after = evaluate(run_mls(noisy, 0.01), fandisk).mse;
   INFO(before << " -> " << after);
   CHECK(after * 3.0 < before);
 }

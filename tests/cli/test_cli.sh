@@ -62,20 +62,27 @@ printf '0 0 0\n1 2 x\n' >"$T/garbage.xyz"
 expect 3 "garbage.xyz:2: 'x' is not a number" "$out" -- "$PCSD" denoise "$T/garbage.xyz" -o "$out"
 expect 3 "has no faces" - -- "$PCSD" eval --reference "$T/n.ply" --input "$T/n.ply"
 
-# Success path.
-"$PCSD" denoise "$T/n.ply" -o "$out" --quiet 2>"$T/stderr" || fail "denoise failed: $(cat "$T/stderr")"
+# Success path (MLS on fandisk: fast; the collaborative method is checked on a small cloud below).
+mls="--config $(dirname "$0")/../../configs/mls.yaml"
+"$PCSD" denoise "$T/n.ply" -o "$out" $mls --quiet 2>"$T/stderr" || fail "denoise failed: $(cat "$T/stderr")"
 [ -s "$T/stderr" ] && fail "--quiet printed: $(cat "$T/stderr")"
 "$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" >"$T/eval.txt" || fail "eval failed"
 grep -q '^points  *6475$' "$T/eval.txt" || fail "eval does not report 6475 points: $(cat "$T/eval.txt")"
 grep -q '^mse ' "$T/eval.txt" || fail "eval lacks mse"
 "$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" --json --align | grep -q '"aligned": true' || fail "eval --json --align"
-"$PCSD" denoise "$T/n.ply" -o "$T/t1.ply" --threads 1 --quiet && "$PCSD" denoise "$T/n.ply" -o "$T/t2.ply" --threads 2 --quiet
-cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2"
-"$PCSD" denoise "$T/n.ply" -o "$T/j.ply" --json >"$T/summary.json" 2>/dev/null || fail "denoise --json"
+"$PCSD" denoise "$T/n.ply" -o "$T/j.ply" $mls --json >"$T/summary.json" 2>/dev/null || fail "denoise --json"
 grep -q '"points": 6475' "$T/summary.json" || fail "summary JSON lacks points"
+# The collaborative method end to end, and the same bytes for any thread count.
+"$PCSD" noise "$DATA/meshes/elephant.off" -o "$T/e.ply" --sigma 0.01 --relative --seed 2 --quiet
+small="--set similarity.window=30 --set laplacian.eigenvectors=20"
+"$PCSD" denoise "$T/e.ply" -o "$T/t1.ply" $small --threads 1 --quiet || fail "pcsd denoise (1 thread) failed"
+"$PCSD" denoise "$T/e.ply" -o "$T/t2.ply" $small --threads 2 --json >"$T/pcsd.json" || fail "pcsd denoise (2 threads) failed"
+cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2"
+grep -q '"phase2.groups"' "$T/pcsd.json" || fail "the run summary lacks phase II"
 "$PCSD" config show --set mls.radius=2.5 | grep -q 'radius: 2.5' || fail "config show does not reflect --set"
-"$PCSD" config show --config "$(dirname "$0")/../../configs/mls.yaml" >/dev/null || fail "configs/mls.yaml does not load"
-"$PCSD" config show --config "$(dirname "$0")/../../configs/default.yaml" >/dev/null || fail "configs/default.yaml does not load"
+for c in "$(dirname "$0")"/../../configs/*.yaml; do
+  "$PCSD" config show --config "$c" >/dev/null || fail "$c does not load"
+done
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures CLI check(s) failed"

@@ -50,15 +50,19 @@ TEST_CASE("kd-tree queries match brute force", "[kdtree]") {
   CHECK(got.size() == pts.size());
 }
 
-TEST_CASE("median spacing skips duplicates and handles degenerate clouds", "[kdtree]") {
+TEST_CASE("median spacing is the square root of the area per point, skips duplicates, handles degenerate clouds", "[kdtree]") {
+  const Points random = test::plane(20000, 1.0, 9);  // area 1: √(1/20000)
+  const KdTree t0(random);
+  CHECK(median_spacing(random, t0, 2) == Approx(std::sqrt(1.0 / 20000)).epsilon(0.1));
   Points grid;
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j) grid.emplace_back(0.1 * i, 0.1 * j, 0.0);
   Points doubled = grid;
   doubled.insert(doubled.end(), grid.begin(), grid.end());
   const KdTree t1(grid), t2(doubled);
-  CHECK(median_spacing(grid, t1, 2) == Approx(0.1));
-  CHECK(median_spacing(doubled, t2, 2) == Approx(0.1));
+  // √(area per point) of a square grid is its step; r₁₂·√(π/12) estimates it within a few percent.
+  CHECK(median_spacing(grid, t1, 2) == Approx(0.1).epsilon(0.05));
+  CHECK(median_spacing(doubled, t2, 2) == median_spacing(grid, t1, 2));
   const Points same(30, Vec3(1, 2, 3));
   const KdTree t3(same);
   CHECK(median_spacing(same, t3, 2) == 0.0);

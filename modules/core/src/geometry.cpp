@@ -21,26 +21,38 @@ double median(std::vector<double> values) {
 
 double median_spacing(const Points& points, const KdTree& tree, int threads) {
   if (points.size() < 2) return 0.0;
+  constexpr std::size_t kNeighbours = 12;
   // Distances below this count as duplicates; relative to the cloud's size so it is scale-free.
   const double tiny = 1e-12 * std::max(1.0, BoundingBox::of(points).diagonal());
-  std::vector<double> nearest(points.size(), -1.0);
+  std::vector<double> spacing(points.size(), -1.0);
   parallel_for(
       points.size(), threads,
       [&](std::size_t i) {
         std::vector<Neighbor> nn;
-        for (std::size_t k = 8;; k *= 4) {
+        for (std::size_t k = 2 * kNeighbours;; k *= 4) {
           tree.knn(points[i], k, nn);
-          for (const Neighbor& n : nn)
-            if (n.dist2 > tiny * tiny) {
-              nearest[i] = std::sqrt(n.dist2);
-              return;
-            }
-          if (nn.size() < k) return;  // every other point is a duplicate of this one
+          // Distinct positions only: duplicated points would otherwise halve the area per point.
+          std::vector<Vec3> seen{points[i]};
+          double r = 0.0;
+          for (const Neighbor& n : nn) {
+            const Vec3& q = points[n.index];
+            if (std::any_of(seen.begin(), seen.end(), [&](const Vec3& s) { return (s - q).squaredNorm() <= tiny * tiny; }))
+              continue;
+            seen.push_back(q);
+            r = std::sqrt(n.dist2);
+            if (seen.size() == kNeighbours + 1) break;
+          }
+          const std::size_t distinct = seen.size() - 1;
+          // Enough distinct neighbours, or the whole (small) cloud: use what there is.
+          if (distinct == kNeighbours || nn.size() < k) {
+            if (distinct > 0) spacing[i] = r * std::sqrt(3.14159265358979323846 / static_cast<double>(distinct));
+            return;
+          }
         }
       },
       256);
-  nearest.erase(std::remove(nearest.begin(), nearest.end(), -1.0), nearest.end());
-  return median(std::move(nearest));
+  spacing.erase(std::remove(spacing.begin(), spacing.end(), -1.0), spacing.end());
+  return median(std::move(spacing));
 }
 
 Frame principal_frame(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights) {

@@ -1,9 +1,16 @@
 #include "pcsd/pipeline/run_config.hpp"
 
+#include "pcsd/core/kdtree.hpp"
+#include "pcsd/core/local_fit.hpp"
 #include "pcsd/core/registry.hpp"
 #include "pcsd/pipeline/builtins.hpp"
 
+#include <fmt/format.h>
+
 namespace pcsd {
+namespace {
+constexpr const char* kCollaborative = "pcsd";
+}
 
 RunConfig RunConfig::load(const std::string& file, const std::vector<std::string>& assignments) {
   return resolve(config::load(file, assignments));
@@ -17,18 +24,23 @@ RunConfig RunConfig::resolve(const config::Section& root) {
   r("method", c.method, "registered denoiser to run");
   r("seed", c.seed, "seed of every random choice of the run");
   r("noise", c.noise, "noise model");
-  r("pipeline", c.pipeline, "collaborative pipeline settings");
-  r("pilot", c.pilot, "initial estimate (Algorithm 1, step 1)");
-  // Each denoiser's parameters live in a section named after it; sections present are validated
-  // even when another method is selected, so a typo never goes unnoticed.
-  for (const std::string& name : denoisers.names()) {
-    r.accept(name.c_str());
-    const config::Section s = root.child(name);
-    if (s.node.IsDefined() && name != c.method) denoisers.entry(name).resolve(s, {});
-  }
-  r.finish();
   if (!denoisers.contains(c.method)) root.fail("method", denoisers.unknown(c.method));
-  c.method_params = denoisers.entry(c.method).resolve(root.child(c.method), {});
+  // The root holds the collaborative method's sections and one section per baseline; every section
+  // present is validated, selected or not, so a typo never goes unnoticed.
+  std::vector<std::string> root_keys{"method", "seed", "noise"};
+  for (const std::string& name : denoisers.names()) {
+    if (name == kCollaborative) continue;
+    root_keys.push_back(name);
+    const config::Section s = root.child(name);
+    if (s.node.IsDefined() || name == c.method) {
+      YAML::Node resolved = denoisers.entry(name).resolve(s, {});
+      if (name == c.method) c.method_params = resolved;
+    }
+  }
+  std::vector<const char*> extra;
+  for (const auto& k : root_keys) extra.push_back(k.c_str());
+  YAML::Node collaborative = denoisers.entry(kCollaborative).resolve(root, extra);  // also the unknown-key check
+  if (c.method == kCollaborative) c.method_params = collaborative;
   return c;
 }
 
@@ -37,23 +49,40 @@ YAML::Node RunConfig::to_yaml() const {
   n["method"] = method;
   n["seed"] = config::Codec<std::uint64_t>::write(seed);
   n["noise"] = config::to_yaml(noise);
-  n["pipeline"] = config::to_yaml(pipeline);
-  n["pilot"] = config::Codec<StageSpec<Denoiser>>::write(pilot);
-  n[method] = method_params;
+  if (method == kCollaborative) {
+    for (const auto& kv : method_params) n[kv.first.Scalar()] = kv.second;
+  } else {
+    n[method] = method_params;
+  }
   return n;
 }
 
 std::unique_ptr<Denoiser> RunConfig::make_denoiser() const {
-  return registry<Denoiser>().create(method, method_params, method);
+  return registry<Denoiser>().create(method, method_params, method == kCollaborative ? "" : method);
 }
 
-RunContext RunConfig::context(int threads, RunSummary* summary) const {
+Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary) {
   RunContext ctx;
   ctx.threads = threads;
-  ctx.seed = seed;
-  ctx.sigma = noise.sigma.automatic ? 0.0 : noise.sigma.value;
+  ctx.seed = config.seed;
   ctx.summary = summary;
-  return ctx;
+  if (config.noise.sigma.automatic) {
+    StageTimer timer(summary, "sigma_estimate");
+    const KdTree tree(cloud.points);
+    ctx.sigma = estimate_noise_sigma(cloud.points, tree, threads);
+    if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
+  } else {
+    ctx.sigma = config.noise.sigma.value;
+    if (summary) summary->set("sigma", fmt::format("{:.6g} (given)", ctx.sigma));
+  }
+  Points out;
+  {
+    StageTimer timer(summary, "total");
+    out = config.make_denoiser()->denoise(cloud, ctx);
+  }
+  PCSD_CHECK(out.size() == cloud.size(), "a denoiser must return one point per input point");
+  for (const Vec3& p : out) PCSD_CHECK(p.allFinite(), "a denoiser returned a non-finite point");
+  return out;
 }
 
 }  // namespace pcsd

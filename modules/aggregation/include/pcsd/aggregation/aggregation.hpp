@@ -7,7 +7,8 @@ namespace pcsd {
 struct EstimateInfo {
   double distance_to_centre = 0.0;  ///< ‖x_i − x_j‖, x_j the centre of the member patch (eq. 6)
   double patch_radius = 0.0;        ///< r0, absolute units
-  double quality = 1.0;             ///< eq. (7): ‖S(f)‖ / ‖f‖ of the group
+  double quality_normal = 1.0;      ///< eq. (7): ‖S(f)‖ / ‖f‖ of the group's normal coordinate function
+  double quality_product = 1.0;     ///< eq. (7) multiplied over the three coordinate functions
   double density = 1.0;             ///< collaborative-patch points near the point (≥ 1)
   double member_distance = 0.0;     ///< eq. (1) distance of the member patch to the reference
   double sigma = 0.0;               ///< noise std, absolute units

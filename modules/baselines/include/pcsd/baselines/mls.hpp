@@ -13,8 +13,8 @@ class MlsDenoiser : public Denoiser {
  public:
   struct Params {
     std::string neighbourhood = "radius";
-    double radius = 4.0;
-    std::string radius_units = "spacing";
+    double radius = 4.5;
+    std::string radius_units = "auto";
     int k = 30;
     int order = 2;
     int iterations = 1;
@@ -23,8 +23,11 @@ class MlsDenoiser : public Denoiser {
       using namespace config;
       v("neighbourhood", neighbourhood, "neighbours within `radius`, or the `k` nearest", one_of({"radius", "knn"}));
       v("radius", radius, "neighbourhood radius and Gaussian weight width h (weight exp(-d²/h²))", positive());
-      v("radius_units", radius_units, "`spacing`: radius × median point spacing; `absolute`: model units",
-        one_of({"spacing", "absolute"}));
+      v("radius_units", radius_units,
+        "`auto`: h = radius × s × (σ/s)^(1/3), s the point spacing and σ the noise, the bias–variance balance of "
+        "a quadric fit (falls back to `spacing` when σ is unknown); `spacing`: h = radius × s; `absolute`: model "
+        "units",
+        one_of({"auto", "spacing", "absolute"}));
       v("k", k, "neighbour count when neighbourhood = knn (h = distance to the k-th)", at_least(3));
       v("order", order, "1: project on the local plane; 2: on a quadratic height field over it", between(1, 2));
       v("iterations", iterations, "times the projection is repeated on its own output", between(1, 100));

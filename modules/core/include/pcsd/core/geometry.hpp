@@ -7,8 +7,11 @@
 
 namespace pcsd {
 
-/// Median over points of the distance to the nearest *distinct* neighbour (duplicates are skipped).
-/// Returns 0 when every point coincides. This is the unit of "multiple of the point spacing" settings.
+/// The point spacing: the median over points of √(surface area per point), estimated from the radius r
+/// of the k = 12 nearest distinct neighbours as r·√(π/k) (duplicates are skipped). Unlike the
+/// nearest-neighbour distance it does not depend on how regular the sampling is, so a radius of c
+/// spacings holds ≈ πc² points on a regular mesh and on a random sampling alike. 0 when every point
+/// coincides. This is the unit of "multiple of the point spacing" settings.
 double median_spacing(const Points& points, const KdTree& tree, int threads);
 
 /// Principal frame of a point set: centroid and axes sorted by decreasing variance, so axes.col(2) is the

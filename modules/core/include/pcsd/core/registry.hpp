@@ -99,8 +99,10 @@ class Registry {
     return "unknown " + stage_ + " type '" + name + "' (registered: " + (list.empty() ? "none" : list) + ")";
   }
 
-  /// Reads `{type: …, params…}` at `section` (absent → default_type with default parameters).
-  StageSpec<I> resolve(const config::Section& section, const std::string& default_type) const {
+  /// Reads `{type: …, params…}` at `section` (absent → default_type with default parameters); keys in
+  /// `extra` belong to the caller and are not the implementation's.
+  StageSpec<I> resolve(const config::Section& section, const std::string& default_type,
+                       const std::vector<const char*>& extra = {}) const {
     StageSpec<I> spec(default_type);
     config::Section params = section;
     const YAML::Node& n = section.node;
@@ -117,7 +119,7 @@ class Registry {
       if (n.IsScalar()) section.fail("", unknown(spec.type));
       section.fail("type", unknown(spec.type));
     }
-    spec.params = entries_.at(spec.type).resolve(params, {});
+    spec.params = entries_.at(spec.type).resolve(params, extra);
     return spec;
   }
   /// Builds `type` from a parameter map.
@@ -136,7 +138,27 @@ Registry<I>& registry() {
   return instance;
 }
 
+/// A stage choice whose section also holds settings shared by every implementation (e.g. the
+/// `similarity` section: `window`, `mu`, `max_group` beside the matcher's own parameters).
+template <class Common, class I>
+struct StageWith {
+  Common common;
+  StageSpec<I> stage;
+  StageWith() = default;
+  explicit StageWith(std::string default_type) : stage(std::move(default_type)) {}
+};
+
 namespace config {
+/// The keys a visitable struct declares.
+class KeyLister {
+ public:
+  template <class T, class... Checks>
+  void operator()(const char* key, T&, const char*, const Checks&...) {
+    keys.push_back(key);
+  }
+  std::vector<const char*> keys;
+};
+
 template <class I>
 struct Codec<StageSpec<I>> {
   static constexpr bool always_read = true;
@@ -150,6 +172,29 @@ struct Codec<StageSpec<I>> {
     return n;
   }
 };
+
+template <class Common, class I>
+struct Codec<StageWith<Common, I>> {
+  static constexpr bool always_read = true;
+  static void read(const Section& s, const char* key, const YAML::Node&, StageWith<Common, I>& v) {
+    const Section section = s.child(key);
+    KeyLister common_keys;
+    Common defaults;
+    defaults.visit(common_keys);
+    v.stage = registry<I>().resolve(section, v.stage.type, common_keys.keys);
+    std::vector<std::string> own;  // the implementation's keys, kept alive for the c_str()s below
+    for (const auto& kv : v.stage.params) own.push_back(kv.first.Scalar());
+    std::vector<const char*> skip{"type"};
+    for (const auto& k : own) skip.push_back(k.c_str());
+    v.common = section.node.IsScalar() ? Common{} : parse<Common>(section, skip);
+  }
+  static YAML::Node write(const StageWith<Common, I>& v) {
+    YAML::Node n = Codec<StageSpec<I>>::write(v.stage);
+    for (const auto& kv : to_yaml(v.common)) n[kv.first.Scalar()] = kv.second;
+    return n;
+  }
+};
+
 }  // namespace config
 
 }  // namespace pcsd

@@ -1,0 +1,49 @@
+#pragma once
+/// Local surface fits shared by MLS, the noise estimator and curvature-aware matching: a weighted PCA
+/// plane and a weighted quadratic height field over it (Levin's MLS fit).
+#include "pcsd/core/geometry.hpp"
+#include "pcsd/core/kdtree.hpp"
+#include "pcsd/core/types.hpp"
+
+#include <vector>
+
+namespace pcsd {
+
+/// w(u, v) = c0 + c1 u + c2 v + c3 u² + c4 uv + c5 v² over the plane (centroid, e1, e2), with u, v, w
+/// in units of `scale`.
+struct LocalQuadric {
+  Frame frame;                 ///< centroid and axes; axes.col(2) is the plane normal
+  double scale = 1.0;          ///< length unit of the fit (conditioning)
+  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+  bool quadric = false;        ///< false: only the plane could be fitted
+
+  /// The point of the fitted surface above x's tangent coordinates.
+  Vec3 project(const Vec3& x) const;
+  /// Signed offset of x from the fitted surface along the plane normal.
+  double residual(const Vec3& x) const;
+  /// Normal of the fitted surface at x's tangent coordinates (unit, on the side of axes.col(2)).
+  Vec3 normal_at(const Vec3& x) const;
+  /// Principal curvatures (1 / length, signed with respect to axes.col(2)) and directions at the centroid.
+  void curvature(double& k1, double& k2, Vec3& d1, Vec3& d2) const;
+};
+
+/// Fits the plane, then (order 2 and ≥ 6 points in general position) the height field. `weights` may be
+/// empty (all 1). Returns false when not even a plane can be fitted (fewer than 3 points or zero weight).
+bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
+                       double scale, int order, LocalQuadric& out);
+
+/// Per-point local surface of a cloud: unit normal, principal directions and curvatures, from a
+/// quadric fit over the k nearest neighbours. Normals are oriented consistently only locally.
+struct LocalSurface {
+  Vec3 normal = Vec3::UnitZ();
+  Vec3 d1 = Vec3::UnitX(), d2 = Vec3::UnitY();
+  double k1 = 0.0, k2 = 0.0;
+};
+std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tree, int k, int threads);
+
+/// Robust estimate of the std of i.i.d. Gaussian noise on each coordinate: 1.4826 × the median absolute
+/// leave-one-out residual of local quadric fits, with neighbourhoods grown until they are wide compared
+/// with the noise (so the fitted surface cannot follow it). Deterministic; uses ≤ `max_samples` points.
+double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples = 20000);
+
+}  // namespace pcsd

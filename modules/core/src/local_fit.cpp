@@ -1,0 +1,225 @@
+#include "pcsd/core/local_fit.hpp"
+
+#include "pcsd/core/parallel.hpp"
+#include "pcsd/core/random.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcsd {
+
+Vec3 LocalQuadric::project(const Vec3& x) const {
+  const Vec3 d = (x - frame.centroid) / scale;
+  const double u = d.dot(frame.axes.col(0)), v = d.dot(frame.axes.col(1));
+  const double w = quadric ? c(0) + c(1) * u + c(2) * v + c(3) * u * u + c(4) * u * v + c(5) * v * v : 0.0;
+  return frame.centroid + scale * (u * frame.axes.col(0) + v * frame.axes.col(1) + w * frame.axes.col(2));
+}
+
+double LocalQuadric::residual(const Vec3& x) const { return (x - project(x)).dot(frame.axes.col(2)); }
+
+Vec3 LocalQuadric::normal_at(const Vec3& x) const {
+  if (!quadric) return frame.axes.col(2);
+  const Vec3 d = (x - frame.centroid) / scale;
+  const double u = d.dot(frame.axes.col(0)), v = d.dot(frame.axes.col(1));
+  const double wu = c(1) + 2 * c(3) * u + c(4) * v, wv = c(2) + c(4) * u + 2 * c(5) * v;
+  return (frame.axes.col(2) - wu * frame.axes.col(0) - wv * frame.axes.col(1)).normalized();
+}
+
+void LocalQuadric::curvature(double& k1, double& k2, Vec3& d1, Vec3& d2) const {
+  k1 = k2 = 0.0;
+  d1 = frame.axes.col(0), d2 = frame.axes.col(1);
+  if (!quadric) return;
+  // Shape operator of the height field at the origin: (I + ∇w∇wᵀ)^{-1/2} H (I + ∇w∇wᵀ)^{-1/2} / √(1+|∇w|²);
+  // for the small slopes of a fit over its own PCA plane, H/(1+|∇w|²)^{3/2} is accurate enough.
+  Eigen::Matrix2d H;
+  H << 2 * c(3), c(4), c(4), 2 * c(5);
+  const double g2 = c(1) * c(1) + c(2) * c(2);
+  H /= std::pow(1.0 + g2, 1.5) * scale;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(H);
+  k1 = eig.eigenvalues()(1), k2 = eig.eigenvalues()(0);
+  const Eigen::Vector2d a = eig.eigenvectors().col(1), b = eig.eigenvectors().col(0);
+  d1 = a(0) * frame.axes.col(0) + a(1) * frame.axes.col(1);
+  d2 = b(0) * frame.axes.col(0) + b(1) * frame.axes.col(1);
+}
+
+bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
+                       double scale, int order, LocalQuadric& out) {
+  out = LocalQuadric{};
+  if (indices.size() < 3 || !(scale > 0.0)) return false;
+  out.frame = principal_frame(points, indices, weights);
+  out.scale = scale;
+  if (!out.frame.centroid.allFinite() || !out.frame.axes.allFinite()) return false;
+  if (order < 2 || indices.size() < 6) return true;
+  const Vec3 e1 = out.frame.axes.col(0), e2 = out.frame.axes.col(1), n = out.frame.axes.col(2);
+  Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t j = 0; j < indices.size(); ++j) {
+    const double w = weights.empty() ? 1.0 : weights[j];
+    const Vec3 d = (points[indices[j]] - out.frame.centroid) / scale;
+    const double u = d.dot(e1), v = d.dot(e2);
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1.0, u, v, u * u, u * v, v * v;
+    AtA.noalias() += w * row * row.transpose();
+    Atb.noalias() += w * d.dot(n) * row;
+  }
+  // Rank-revealing solve: points on a line (or too clustered) leave the quadric undetermined.
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6>> qr(AtA);
+  if (qr.rank() < 6 || qr.maxPivot() <= 0.0) return true;
+  const Eigen::Matrix<double, 6, 1> c = qr.solve(Atb);
+  // Normal equations square the condition number; reject fits whose coefficients are not sane.
+  if (!c.allFinite() || c.cwiseAbs().maxCoeff() > 1e6) return true;
+  out.c = c;
+  out.quadric = true;
+  return true;
+}
+
+std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tree, int k, int threads) {
+  std::vector<LocalSurface> out(points.size());
+  parallel_for(
+      points.size(), threads,
+      [&](std::size_t i) {
+        std::vector<Neighbor> nn;
+        tree.knn(points[i], static_cast<std::size_t>(k), nn);
+        if (nn.size() < 3) return;
+        const double h = std::sqrt(nn.back().dist2);
+        if (!(h > 0.0)) return;
+        std::vector<Index> idx(nn.size());
+        std::vector<double> w(nn.size());
+        for (std::size_t j = 0; j < nn.size(); ++j) idx[j] = nn[j].index, w[j] = std::exp(-nn[j].dist2 / (h * h));
+        LocalQuadric q;
+        if (!fit_local_quadric(points, idx, w, h, 2, q)) return;
+        LocalSurface& s = out[i];
+        s.normal = q.normal_at(points[i]);
+        q.curvature(s.k1, s.k2, s.d1, s.d2);
+        // Keep the frame orthonormal around the (possibly tilted) normal.
+        s.d1 = (s.d1 - s.d1.dot(s.normal) * s.normal).normalized();
+        s.d2 = s.normal.cross(s.d1);
+        if (!s.normal.allFinite() || !s.d1.allFinite() || !std::isfinite(s.k1) || !std::isfinite(s.k2)) s = LocalSurface{};
+      },
+      64);
+  return out;
+}
+
+namespace {
+
+/// |leave-one-out residual| of x against a robust (Tukey IRLS) quadric fitted to `idx`, divided by
+/// √(1 + leverage of x), so that its scale is the noise σ when the model holds.
+bool loo_residual(const Points& p, const std::vector<Index>& idx, const Vec3& x, double h, double& out) {
+  const Frame f = principal_frame(p, idx);
+  using Row = Eigen::Matrix<double, 6, 1>;
+  auto regressors = [&](const Vec3& y, double& height) {
+    const Vec3 d = (y - f.centroid) / h;
+    const double u = d.dot(f.axes.col(0)), v = d.dot(f.axes.col(1));
+    height = d.dot(f.axes.col(2));
+    Row r;
+    r << 1.0, u, v, u * u, u * v, v * v;
+    return r;
+  };
+  std::vector<Row> rows(idx.size());
+  std::vector<double> heights(idx.size()), wt(idx.size(), 1.0), res(idx.size());
+  for (std::size_t j = 0; j < idx.size(); ++j) rows[j] = regressors(p[idx[j]], heights[j]);
+  Row c;
+  Eigen::Matrix<double, 6, 6> A;
+  constexpr int kReweightings = 3;
+  for (int it = 0;; ++it) {
+    A.setZero();
+    Row b = Row::Zero();
+    for (std::size_t j = 0; j < rows.size(); ++j) {
+      A.noalias() += wt[j] * rows[j] * rows[j].transpose();
+      b.noalias() += wt[j] * heights[j] * rows[j];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6>> qr(A);
+    if (qr.rank() < 6) return false;
+    c = qr.solve(b);
+    if (it == kReweightings) break;
+    for (std::size_t j = 0; j < rows.size(); ++j) res[j] = std::abs(heights[j] - rows[j].dot(c));
+    const double s = 1.4826 * median(res);
+    if (!(s > 0.0)) break;
+    for (std::size_t j = 0; j < rows.size(); ++j) {
+      const double u = res[j] / (4.685 * s);  // Tukey's biweight, 95% efficiency constant
+      wt[j] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+    }
+  }
+  // Var(prediction) = σ² r₀ᵀ A⁻¹ (Σ w² r rᵀ) A⁻¹ r₀ for weighted least squares.
+  Eigen::Matrix<double, 6, 6> B = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t j = 0; j < rows.size(); ++j) B.noalias() += wt[j] * wt[j] * rows[j] * rows[j].transpose();
+  double h0 = 0.0;
+  const Row r0 = regressors(x, h0);
+  const Row a = A.ldlt().solve(r0);
+  out = std::abs(h0 - r0.dot(c)) * h / std::sqrt(1.0 + a.dot(B * a));
+  return std::isfinite(out);
+}
+
+}  // namespace
+
+double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples) {
+  if (points.size() < 16) return 0.0;
+  const double spacing = median_spacing(points, tree, threads);
+  if (!(spacing > 0.0)) return 0.0;
+  const std::size_t stride = std::max<std::size_t>(1, (points.size() + max_samples - 1) / max_samples);
+  constexpr std::size_t kFitPoints = 40;      // points per local fit (the neighbourhood is thinned to this)
+  constexpr std::size_t kMinPoints = 24;
+  constexpr double kWidthPerSigma = 3.0;      // a fit over radius ≥ 3σ no longer follows the noise
+  constexpr double kGrowth = 1.4;
+
+  // Residual scale of fits over radius R, on a random thinning of the cloud that leaves ≈ kFitPoints
+  // points within R (so wide neighbourhoods stay cheap). The ball is re-centred on the sample's projection
+  // onto its neighbourhood's plane: a ball around the noisy point itself keeps, at its rim, only points at
+  // the sample's own height, which bends the fitted surface away from the sample at the centre and
+  // inflates the estimate (+10% on a plane at σ ≈ spacing).
+  auto residual_scale = [&](double R) {
+    std::vector<double> counts;
+    std::vector<Neighbor> nn;
+    for (std::size_t i = 0; i < points.size(); i += 1 + points.size() / 200) {
+      tree.radius(points[i], R, nn);
+      counts.push_back(static_cast<double>(nn.size()));
+    }
+    const double keep = std::min(1.0, static_cast<double>(kFitPoints) / std::max(1.0, median(counts)));
+    Points thin;
+    std::vector<Index> original;
+    Rng rng(0x5157A);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (rng.uniform() < keep) thin.push_back(points[i]), original.push_back(static_cast<Index>(i));
+    if (thin.size() < kMinPoints + 1) return 0.0;
+    const KdTree thin_tree(thin);
+    const std::size_t samples = (points.size() + stride - 1) / stride;
+    std::vector<double> r(samples, -1.0);
+    parallel_for(
+        samples, threads,
+        [&](std::size_t s) {
+          const std::size_t i = s * stride;
+          const Vec3& x = points[i];
+          std::vector<Neighbor> near;
+          std::vector<Index> idx;
+          auto gather = [&](const Vec3& centre) {
+            thin_tree.radius(centre, R, near);
+            if (near.size() < kMinPoints + 1) thin_tree.knn(centre, kMinPoints + 1, near);
+            idx.clear();
+            for (const Neighbor& n : near)
+              if (original[n.index] != i) idx.push_back(n.index);
+          };
+          gather(x);
+          if (idx.size() < 8) return;
+          const Frame f = principal_frame(thin, idx);
+          gather(x - (x - f.centroid).dot(f.axes.col(2)) * f.axes.col(2));
+          if (idx.size() < 8) return;
+          double res = 0.0;
+          if (loo_residual(thin, idx, x, std::sqrt(near.back().dist2), res)) r[s] = res;
+        },
+        64);
+    r.erase(std::remove(r.begin(), r.end(), -1.0), r.end());
+    return 1.4826 * median(std::move(r));
+  };
+  // The smallest radius on a geometric ladder that is wide compared with the σ it measures: smaller
+  // ones follow the noise (underestimate), larger ones add shape misfit (overestimate).
+  double R = 2.5 * spacing, sigma = 0.0;
+  for (int step = 0; step < 16; ++step, R *= kGrowth) {
+    sigma = residual_scale(R);
+    if (R >= kWidthPerSigma * sigma) break;
+  }
+  return sigma;
+}
+
+}  // namespace pcsd

@@ -1,0 +1,5 @@
+#pragma once
+namespace pcsd {
+/// Adds the built-in Laplacians to registry<Laplacian>().
+void register_laplacians();
+}  // namespace pcsd

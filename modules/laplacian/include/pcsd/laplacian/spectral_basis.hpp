@@ -1,0 +1,37 @@
+#pragma once
+/// The first K eigenvectors of a Laplacian, S φ = λ A φ, orthonormal in the A inner product.
+#include "pcsd/core/config.hpp"
+#include "pcsd/laplacian/laplacian.hpp"
+
+#include <Eigen/Core>
+
+namespace pcsd {
+
+/// Settings of the basis, in the `laplacian` section beside the operator's own parameters.
+struct SpectralSettings {
+  int eigenvectors = 30;
+  int dense_below = 200;
+  template <class V>
+  void visit(V& v) {
+    using namespace config;
+    v("eigenvectors", eigenvectors, "K, the number of eigenvectors kept (paper: ≤ 100; capped at n − 1)",
+      at_least(1));
+    v("dense_below", dense_below,
+      "patches with at most this many points use dense Eigen, larger ones Spectra shift-invert", at_least(2));
+  }
+};
+
+struct SpectralBasis {
+  Eigen::VectorXd eigenvalues;  ///< ascending
+  Eigen::MatrixXd vectors;      ///< n × K, columns orthonormal in the A inner product (ΦᵀAΦ = I)
+  Eigen::VectorXd mass;         ///< A's diagonal (empty: A = I)
+  /// Coefficients of f (eq. 3): Φᵀ A f.
+  Eigen::VectorXd coefficients(const Eigen::VectorXd& f) const;
+  /// Std of each coefficient of i.i.d. noise of unit std: 1 for the l2 basis, √(Σa²/Σa) with a mass.
+  double noise_scale() const;
+};
+
+/// Solves for the first min(K, n − 1) eigenpairs; throws pcsd::Error when the solver fails.
+SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings& settings);
+
+}  // namespace pcsd

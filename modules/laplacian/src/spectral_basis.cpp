@@ -1,0 +1,66 @@
+#include "pcsd/laplacian/spectral_basis.hpp"
+
+#include "pcsd/core/error.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCore>
+#include <Spectra/MatOp/SparseSymShiftSolve.h>
+#include <Spectra/SymEigsShiftSolver.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcsd {
+
+Eigen::VectorXd SpectralBasis::coefficients(const Eigen::VectorXd& f) const {
+  if (mass.size() == 0) return vectors.transpose() * f;
+  return vectors.transpose() * mass.cwiseProduct(f);
+}
+
+double SpectralBasis::noise_scale() const {
+  // Cov(Φᵀ A ε) = σ² Φᵀ A² Φ; for ΦᵀAΦ = I its diagonal averages Σa²/Σa.
+  if (mass.size() == 0) return 1.0;
+  return std::sqrt(mass.squaredNorm() / mass.sum());
+}
+
+SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings& settings) {
+  const Eigen::Index n = op.stiffness.rows();
+  PCSD_CHECK(n >= 2 && op.stiffness.cols() == n, "a Laplacian needs a square matrix on at least 2 points");
+  PCSD_CHECK(op.mass.size() == 0 || op.mass.size() == n, "mass must have one entry per point");
+  PCSD_CHECK(op.mass.size() == 0 || op.mass.minCoeff() > 0.0, "mass must be positive");
+  const Eigen::Index k = std::min<Eigen::Index>(settings.eigenvectors, n - 1);
+
+  // With a diagonal mass, S φ = λ A φ is the standard problem M ψ = λ ψ for M = A^{-1/2} S A^{-1/2},
+  // ψ = A^{1/2} φ; so one symmetric solver serves both inner products.
+  Eigen::SparseMatrix<double> M = op.stiffness;
+  Eigen::VectorXd inv_sqrt_mass;
+  if (op.mass.size()) {
+    inv_sqrt_mass = op.mass.cwiseSqrt().cwiseInverse();
+    M = inv_sqrt_mass.asDiagonal() * M * inv_sqrt_mass.asDiagonal();
+  }
+  SpectralBasis basis;
+  basis.mass = op.mass;
+  if (n <= settings.dense_below) {
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(M);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense);
+    if (eig.info() != Eigen::Success) throw Error("dense eigensolver failed on a collaborative patch");
+    basis.eigenvalues = eig.eigenvalues().head(k);
+    basis.vectors = eig.eigenvectors().leftCols(k);
+  } else {
+    // Shift-invert around a small negative shift: σ = 0 would be singular (constant null vector).
+    const double scale = std::max(1e-300, M.diagonal().cwiseAbs().maxCoeff());
+    Spectra::SparseSymShiftSolve<double> opinv(M);
+    const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * k + 1, 20));
+    Spectra::SymEigsShiftSolver<Spectra::SparseSymShiftSolve<double>> eigs(opinv, k, ncv, -1e-6 * scale);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+    if (eigs.info() != Spectra::CompInfo::Successful) throw Error("Spectra did not converge on a collaborative patch");
+    basis.eigenvalues = eigs.eigenvalues();
+    basis.vectors = eigs.eigenvectors();
+  }
+  if (op.mass.size()) basis.vectors = inv_sqrt_mass.asDiagonal() * basis.vectors;
+  if (!basis.vectors.allFinite()) throw Error("eigensolver returned non-finite vectors");
+  return basis;
+}
+
+}  // namespace pcsd

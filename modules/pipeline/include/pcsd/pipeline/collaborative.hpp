@@ -1,0 +1,101 @@
+#pragma once
+/// The collaborative spectral denoiser (Algorithm 1): a pilot estimate, then phase I (groups matched on
+/// the pilot, hard thresholding of the noisy coordinates) and phase II (groups matched on the phase-I
+/// output, Wiener filtering with phase I as the oracle).
+///
+/// YAML: its sections sit at the root of a run config (or inside `pilot:` when it is itself a pilot):
+///   pipeline:    {phases}
+///   pilot:       {type: <denoiser>, …}
+///   sampling, patch, similarity, laplacian, aggregation:  shared by both phases
+///   phase1:, phase2:  per-phase `shrinkage` (defaults hard_threshold / wiener) and overrides of any
+///                     shared section (merged key by key; a different `type:` replaces the section)
+#include "pcsd/aggregation/aggregation.hpp"
+#include "pcsd/core/denoiser.hpp"
+#include "pcsd/core/registry.hpp"
+#include "pcsd/laplacian/spectral_basis.hpp"
+#include "pcsd/sampling/seed_sampler.hpp"
+#include "pcsd/shrinkage/shrinkage.hpp"
+#include "pcsd/similarity/patch_matcher.hpp"
+
+#include <array>
+#include <set>
+#include <string>
+
+namespace pcsd {
+
+struct PipelineSettings {
+  int phases = 2;
+  template <class V>
+  void visit(V& v) {
+    v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
+  }
+};
+
+/// Patches P_i = points within r0 of the seed (eq. 8).
+struct PatchSettings {
+  double radius = 2.5;
+  std::string radius_units = "spacing";
+  int min_points = 8;
+  template <class V>
+  void visit(V& v) {
+    using namespace config;
+    v("radius", radius, "r0 of eq. (8)", positive());
+    v("radius_units", radius_units, "`spacing`: × the median point spacing; `absolute`: model units",
+      one_of({"spacing", "absolute"}));
+    v("min_points", min_points, "patches with fewer points are not used", between(3, 100000));
+  }
+};
+
+/// Collaborative groups (eq. 2): shared keys of the `similarity` section.
+struct GroupSettings {
+  int window = 200;
+  double mu = 1.0;
+  std::string mu_units = "sigma";
+  int max_group = 16;
+  template <class V>
+  void visit(V& v) {
+    using namespace config;
+    v("window", window, "W: candidates are the patches centred at the W nearest points of the seed", at_least(1));
+    v("mu", mu, "μ of eq. (2): members have patch distance < μ", positive());
+    v("mu_units", mu_units, "`sigma`: μ × the noise σ; `absolute`: model units", one_of({"sigma", "absolute"}));
+    v("max_group", max_group, "group size cap, best first (1 = no collaboration)", at_least(1));
+  }
+};
+
+/// Everything one phase uses.
+struct PhaseStages {
+  StageSpec<SeedSampler> sampling{"fps"};
+  PatchSettings patch;
+  StageWith<GroupSettings, PatchMatcher> similarity{"quadratic_distance"};
+  StageWith<SpectralSettings, Laplacian> laplacian{"knn_graph"};
+  StageSpec<Aggregation> aggregation{"paper"};
+  StageSpec<Shrinkage> shrinkage;
+};
+
+struct CollaborativeParams {
+  PipelineSettings pipeline;
+  StageSpec<Denoiser> pilot{"mls"};
+  std::array<PhaseStages, 2> phases;  ///< effective settings of phase I and phase II
+
+  /// Reads the sections from `section` (keys in `extra` belong to the caller) and validates them.
+  static CollaborativeParams parse(const config::Section& section, const std::vector<const char*>& extra = {});
+  /// The resolved sections, shared ones at the top and per-phase ones under phase1 / phase2.
+  YAML::Node to_yaml() const;
+
+ private:
+  PhaseStages shared_;          ///< the root-level sections as written (resolved)
+  std::array<std::set<std::string>, 2> overridden_;  ///< which sections each phase overrides
+};
+
+class CollaborativeDenoiser : public Denoiser {
+ public:
+  explicit CollaborativeDenoiser(CollaborativeParams params);
+  Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  /// Registers "pcsd" in registry<Denoiser>() (its parameters are sections, so it has a custom entry).
+  static void register_denoiser();
+
+ private:
+  CollaborativeParams params_;
+};
+
+}  // namespace pcsd

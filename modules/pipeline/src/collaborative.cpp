@@ -1,0 +1,332 @@
+#include "pcsd/pipeline/collaborative.hpp"
+
+#include "pcsd/aggregation/weighted_mean.hpp"
+#include "pcsd/core/geometry.hpp"
+#include "pcsd/core/kdtree.hpp"
+#include "pcsd/core/local_fit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include "pcsd/core/parallel.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace pcsd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// One member of a collaborative group (eq. 2): a patch and the transform placing it on the reference.
+struct Member {
+  Index centre;
+  std::vector<Index> points;
+  RigidTransform transform;
+  double distance;
+};
+
+/// One estimate of one point by one group, with its aggregation weight.
+struct Estimate {
+  Index point;
+  Vec3 position;
+  double weight;
+};
+
+struct GroupResult {
+  std::vector<Estimate> estimates;
+  std::size_t members = 0;         ///< including the reference
+  double member_distance_sum = 0;  ///< over accepted members other than the reference
+  bool skipped = false;            ///< too few points in the reference patch
+  bool failed = false;             ///< the numerics failed; the group is dropped
+  double t_matching = 0, t_spectral = 0;
+};
+
+/// What a phase works on: `guide` for matching, frames and the basis; `signal` (the noisy coordinates)
+/// is what is shrunk; `oracle` is the previous estimate for phase II.
+struct PhaseData {
+  const Points& guide;
+  const Points& signal;
+  const Points* oracle;
+  double sigma;
+  double spacing;  ///< the length unit of `spacing` settings: the input's median point spacing
+};
+
+class Phase {
+ public:
+  Phase(const PhaseStages& stages, const PhaseData& data, int index, const RunContext& ctx)
+      : st_(stages), data_(data), index_(index), ctx_(ctx), tree_(data.guide) {}
+
+  Points run();
+
+ private:
+  GroupResult process(Index seed) const;
+  std::string key(const char* what) const { return "phase" + std::to_string(index_ + 1) + "." + what; }
+
+  const PhaseStages& st_;
+  const PhaseData& data_;
+  int index_;
+  const RunContext& ctx_;
+  KdTree tree_;
+  double r0_ = 0, mu_ = 0, spacing_ = 0;
+  std::unique_ptr<PatchMatcher> matcher_;
+  std::unique_ptr<PatchMatcher::CloudModel> model_;
+  std::unique_ptr<Laplacian> laplacian_;
+  std::unique_ptr<Shrinkage> shrinkage_;
+  std::unique_ptr<Aggregation> aggregation_;
+};
+
+Points Phase::run() {
+  const auto t_start = Clock::now();
+  const Points& guide = data_.guide;
+  const std::size_t n = guide.size();
+  RunSummary* summary = ctx_.summary;
+  // The input's spacing, not the guide's: smoothing clusters points and would shrink every radius.
+  spacing_ = data_.spacing;
+  if (!(spacing_ > 0.0) || n < 3) {
+    if (summary) summary->set(key("note"), std::string("degenerate cloud (all points coincide): left as is"));
+    return guide;
+  }
+  r0_ = st_.patch.radius * (st_.patch.radius_units == "spacing" ? spacing_ : 1.0);
+  const GroupSettings& group = st_.similarity.common;
+  mu_ = group.mu * (group.mu_units == "sigma" ? data_.sigma : 1.0);
+
+  matcher_ = st_.similarity.stage.make();
+  laplacian_ = st_.laplacian.stage.make();
+  shrinkage_ = st_.shrinkage.make();
+  aggregation_ = st_.aggregation.make();
+  if (shrinkage_->needs_oracle() && !data_.oracle)
+    throw ConfigError("phase" + std::to_string(index_ + 1) + ".shrinkage: '" + st_.shrinkage.type +
+                      "' needs a previous estimate as its oracle; use it in phase 2");
+  {
+    StageTimer timer(summary, key("surface"));
+    model_ = matcher_->prepare_cloud(guide, tree_, data_.sigma, ctx_.threads);
+  }
+  const auto sampler = st_.sampling.make();
+
+  WeightedMean mean(n);
+  std::vector<Index> seeds;
+  std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0;
+  double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0;
+  for (;;) {
+    const auto t0 = Clock::now();
+    const SeedState state{guide, tree_, r0_, seeds, mean.weight_sum(), mean.weight_sq_sum(), ctx_.seed, ctx_.threads};
+    const std::vector<Index> batch = sampler->next(state);
+    t_sampling += seconds_since(t0);
+    if (batch.empty()) break;
+    std::vector<GroupResult> results(batch.size());
+    parallel_for(batch.size(), ctx_.threads, [&](std::size_t b) { results[b] = process(batch[b]); });
+    // Reduce in seed order, so the output does not depend on the thread count.
+    for (std::size_t b = 0; b < batch.size(); ++b) {
+      const GroupResult& g = results[b];
+      seeds.push_back(batch[b]);
+      t_matching += g.t_matching, t_spectral += g.t_spectral;
+      if (g.skipped) ++skipped;
+      if (g.failed) ++failed;
+      if (g.skipped || g.failed) continue;
+      ++groups;
+      members += g.members;
+      extra_members += g.members - 1;
+      member_distance += g.member_distance_sum;
+      for (const Estimate& e : g.estimates) mean.add(e.point, e.position, e.weight);
+    }
+  }
+  std::size_t without = 0;
+  const Points out = mean.result(guide, &without);  // no estimate: this phase's guide (the pilot in phase I)
+  if (summary) {
+    summary->set(key("r0"), r0_);
+    summary->set(key("mu"), mu_);
+    summary->set(key("seeds"), static_cast<long long>(seeds.size()));
+    summary->set(key("groups"), static_cast<long long>(groups));
+    summary->set(key("mean_group_size"), groups ? static_cast<double>(members) / groups : 0.0);
+    summary->set(key("mean_member_distance"), extra_members ? member_distance / extra_members : 0.0);
+    summary->set(key("skipped_groups"), static_cast<long long>(skipped));
+    summary->set(key("failed_groups"), static_cast<long long>(failed));
+    summary->set(key("points_without_estimate"), static_cast<long long>(without));
+    summary->add_time(key("sampling"), t_sampling);
+    summary->add_time(key("matching_cpu"), t_matching);
+    summary->add_time(key("spectral_cpu"), t_spectral);
+    summary->add_time(key("wall"), seconds_since(t_start));
+  }
+  return out;
+}
+
+GroupResult Phase::process(Index seed) const {
+  GroupResult result;
+  const Points& guide = data_.guide;
+  const auto t0 = Clock::now();
+  std::vector<Neighbor> nn;
+  auto patch = [&](Index centre) {
+    tree_.radius(guide[centre], r0_, nn);
+    std::vector<Index> idx(nn.size());
+    for (std::size_t i = 0; i < nn.size(); ++i) idx[i] = nn[i].index;
+    return idx;
+  };
+  std::vector<Member> group{{seed, patch(seed), RigidTransform{}, 0.0}};
+  if (group[0].points.size() < static_cast<std::size_t>(st_.patch.min_points)) {
+    result.skipped = true;
+    return result;
+  }
+  const GroupSettings& settings = st_.similarity.common;
+  if (settings.max_group > 1) {
+    // Candidates: the patches centred at the W nearest points of the seed (Section 2.1).
+    const auto reference = matcher_->prepare(*model_, group[0].points);
+    std::vector<Neighbor> window;
+    tree_.knn(guide[seed], static_cast<std::size_t>(settings.window), window);
+    std::vector<Member> accepted;
+    for (const Neighbor& w : window) {
+      if (w.index == seed) continue;
+      std::vector<Index> points = patch(w.index);
+      if (points.size() < static_cast<std::size_t>(st_.patch.min_points)) continue;
+      const Alignment a = matcher_->align(*model_, *reference, points, mu_);
+      if (a.converged && a.distance < mu_ && a.transform.R.allFinite() && a.transform.t.allFinite())
+        accepted.push_back({w.index, std::move(points), a.transform, a.distance});
+    }
+    std::sort(accepted.begin(), accepted.end(), [](const Member& a, const Member& b) {
+      return a.distance < b.distance || (a.distance == b.distance && a.centre < b.centre);
+    });
+    if (accepted.size() > static_cast<std::size_t>(settings.max_group - 1))
+      accepted.resize(static_cast<std::size_t>(settings.max_group - 1));
+    for (auto& m : accepted) {
+      result.member_distance_sum += m.distance;
+      group.push_back(std::move(m));
+    }
+  }
+  result.members = group.size();
+  const auto t1 = Clock::now();
+  result.t_matching = std::chrono::duration<double>(t1 - t0).count();
+
+  // The collaborative patch: every member's points mapped onto the reference (Section 2.1).
+  std::size_t N = 0;
+  for (const Member& m : group) N += m.points.size();
+  Eigen::Matrix3Xd G(3, static_cast<Eigen::Index>(N)), F(3, G.cols()), O(3, data_.oracle ? G.cols() : 0);
+  {
+    Eigen::Index c = 0;
+    for (const Member& m : group)
+      for (const Index i : m.points) {
+        G.col(c) = m.transform(guide[i]);
+        F.col(c) = m.transform(data_.signal[i]);
+        if (data_.oracle) O.col(c) = m.transform((*data_.oracle)[i]);
+        ++c;
+      }
+  }
+  // Local frame (Algorithm 1, step 6): PCA of the collaborative patch; coordinates (x̃, ỹ, z̃), z̃ normal.
+  const Vec3 centroid = G.rowwise().mean();
+  const Eigen::Matrix3d cov = (G.colwise() - centroid) * (G.colwise() - centroid).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Mat3 E;
+  E << eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0);
+  const Eigen::Matrix3Xd Gl = E.transpose() * (G.colwise() - centroid);
+  const Eigen::Matrix3Xd Fl = E.transpose() * (F.colwise() - centroid);
+  const Eigen::Matrix3Xd Ol = data_.oracle ? Eigen::Matrix3Xd(E.transpose() * (O.colwise() - centroid)) : Eigen::Matrix3Xd();
+
+  Eigen::Matrix3Xd estimate(3, G.cols());
+  double quality[3] = {1, 1, 1};
+  try {
+    const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
+    const double sigma_c = data_.sigma * basis.noise_scale();
+    for (int d = 0; d < 3; ++d) {
+      const Eigen::VectorXd f = Fl.row(d).transpose();
+      const Eigen::VectorXd coeff = basis.coefficients(f);
+      Eigen::VectorXd oracle_coeff;
+      if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
+      const Eigen::VectorXd shrunk = shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, sigma_c);
+      const Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
+      estimate.row(d) = f_hat.transpose();
+      const double norm = f.norm();
+      quality[d] = norm > 0.0 ? f_hat.norm() / norm : 1.0;  // eq. (7)
+    }
+  } catch (const Error&) {
+    result.failed = true;
+    return result;
+  }
+  if (!estimate.allFinite()) {
+    result.failed = true;
+    return result;
+  }
+  // Density of the collaborative patch around each point (for the inverse-density weight).
+  Points local(static_cast<std::size_t>(N));
+  for (Eigen::Index c = 0; c < Gl.cols(); ++c) local[static_cast<std::size_t>(c)] = Gl.col(c);
+  const KdTree local_tree(local);
+
+  result.estimates.reserve(N);
+  EstimateInfo info;
+  info.patch_radius = r0_;
+  info.sigma = data_.sigma;
+  info.quality_normal = quality[2];
+  info.quality_product = quality[0] * quality[1] * quality[2];
+  Eigen::Index c = 0;
+  for (std::size_t j = 0; j < group.size(); ++j) {
+    const Member& m = group[j];
+    const RigidTransform back = m.transform.inverse();
+    info.member_distance = m.distance;
+    info.in_reference = j == 0;
+    for (const Index i : m.points) {
+      local_tree.radius(local[static_cast<std::size_t>(c)], spacing_, nn);
+      info.density = static_cast<double>(nn.size());
+      info.distance_to_centre = (guide[i] - guide[m.centre]).norm();
+      const double w = aggregation_->weight(info);
+      // Back to the point's own place (Algorithm 1, step 8).
+      if (w > 0.0) result.estimates.push_back({i, back(centroid + E * estimate.col(c)), w});
+      ++c;
+    }
+  }
+  result.t_spectral = seconds_since(t1);
+  return result;
+}
+
+}  // namespace
+
+CollaborativeDenoiser::CollaborativeDenoiser(CollaborativeParams params) : params_(std::move(params)) {}
+
+Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& context) const {
+  RunContext ctx = context;
+  if (!(ctx.sigma > 0.0)) {
+    StageTimer timer(ctx.summary, "sigma_estimate");
+    const KdTree tree(noisy.points);
+    ctx.sigma = estimate_noise_sigma(noisy.points, tree, ctx.threads);
+    if (ctx.summary) ctx.summary->set("sigma_estimated", ctx.sigma);
+  }
+  if (!(ctx.sigma > 0.0)) return noisy.points;  // no measurable noise (or a degenerate cloud): nothing to do
+  double spacing = 0.0;
+  {
+    const KdTree tree(noisy.points);
+    spacing = median_spacing(noisy.points, tree, ctx.threads);
+  }
+  if (ctx.summary) ctx.summary->set("spacing", spacing);
+  Points pilot;
+  {
+    StageTimer timer(ctx.summary, "pilot");
+    pilot = params_.pilot.make()->denoise(noisy, ctx);
+  }
+  const PhaseData one{pilot, noisy.points, nullptr, ctx.sigma, spacing};
+  Points phase1 = Phase(params_.phases[0], one, 0, ctx).run();
+  if (params_.pipeline.phases == 1) return phase1;
+  // Phase II: groups, transforms and basis on the phase-I output, which is also the Wiener oracle.
+  const PhaseData two{phase1, noisy.points, &phase1, ctx.sigma, spacing};
+  return Phase(params_.phases[1], two, 1, ctx).run();
+}
+
+void CollaborativeDenoiser::register_denoiser() {
+  Registry<Denoiser>::Entry e;
+  e.name = "pcsd";
+  e.summary = "patch-collaborative spectral denoising (Algorithm 1): pilot, phase I, phase II";
+  e.resolve = [](const config::Section& s, std::vector<const char*> extra) {
+    extra.push_back("type");
+    return CollaborativeParams::parse(s, extra).to_yaml();
+  };
+  e.create = [](const config::Section& s) -> std::unique_ptr<Denoiser> {
+    return std::make_unique<CollaborativeDenoiser>(CollaborativeParams::parse(s, {"type"}));
+  };
+  e.params = [] {
+    std::vector<config::FieldDoc> rows;
+    for (const auto& r : config::describe(PipelineSettings{})) rows.push_back({"pipeline." + r.key, r.value, r.doc, r.constraint});
+    for (const auto& r : config::describe(PatchSettings{})) rows.push_back({"patch." + r.key, r.value, r.doc, r.constraint});
+    for (const auto& r : config::describe(GroupSettings{})) rows.push_back({"similarity." + r.key, r.value, r.doc, r.constraint});
+    for (const auto& r : config::describe(SpectralSettings{})) rows.push_back({"laplacian." + r.key, r.value, r.doc, r.constraint});
+    return rows;
+  };
+  registry<Denoiser>().add(std::move(e));
+}
+
+}  // namespace pcsd

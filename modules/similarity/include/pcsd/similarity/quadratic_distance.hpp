@@ -1,0 +1,41 @@
+#pragma once
+/// ICP minimising the quadratic approximant of the squared distance to the reference surface
+/// (Pottmann & Hofer 2003; Mitra et al. 2004), the distance of the paper's eq. (1).
+#include "pcsd/similarity/icp.hpp"
+#include "pcsd/similarity/patch_matcher.hpp"
+
+namespace pcsd {
+
+class QuadraticDistanceMatcher : public PatchMatcher {
+ public:
+  struct Params : IcpSettings {
+    int curvature_neighbours = 16;
+    double damping = 1e-6;
+    std::string distance = "symmetric";
+    template <class V>
+    void visit(V& v) {
+      using namespace config;
+      IcpSettings::visit(v);
+      v("curvature_neighbours", curvature_neighbours, "neighbours of the quadric fits giving normals and curvatures",
+        between(6, 200));
+      v("damping", damping, "Levenberg–Marquardt damping, relative to the mean diagonal (sliding planes)",
+        between(0.0, 1.0));
+      v("distance", distance,
+        "`one_sided`: RMS over candidate points; `symmetric`: also over reference points against the aligned "
+        "candidate, averaged",
+        one_of({"one_sided", "symmetric"}));
+    }
+  };
+  explicit QuadraticDistanceMatcher(const Params& params) : params_(params) {}
+
+  std::unique_ptr<CloudModel> prepare_cloud(const Points& cloud, const KdTree& tree, double sigma,
+                                            int threads) const override;
+  std::unique_ptr<Reference> prepare(const CloudModel& model, const std::vector<Index>& reference) const override;
+  Alignment align(const CloudModel& model, const Reference& reference, const std::vector<Index>& candidate,
+                  double give_up_above) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace pcsd

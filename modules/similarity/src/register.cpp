@@ -1,0 +1,13 @@
+#include "pcsd/similarity/register.hpp"
+
+#include "pcsd/core/registry.hpp"
+#include "pcsd/similarity/quadratic_distance.hpp"
+
+namespace pcsd {
+
+void register_matchers() {
+  registry<PatchMatcher>().add<QuadraticDistanceMatcher>(
+      "quadratic_distance", "ICP on the Pottmann–Hofer quadratic squared-distance approximant (eq. 1)");
+}
+
+}  // namespace pcsd

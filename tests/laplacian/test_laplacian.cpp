@@ -1,0 +1,56 @@
+#include "pcsd/laplacian/knn_graph.hpp"
+#include "pcsd/laplacian/spectral_basis.hpp"
+#include "support/shapes.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Eigenvalues>
+
+using namespace pcsd;
+
+namespace {
+Eigen::Matrix3Xd as_cols(const Points& p) {
+  Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(p.size()));
+  for (std::size_t i = 0; i < p.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = p[i];
+  return m;
+}
+}  // namespace
+
+TEST_CASE("kNN-graph Laplacian: symmetric, PSD, constant null vector", "[laplacian]") {
+  const Points p = test::noisy(test::plane(300, 1.0, 1), 0.01, 2);
+  const LaplacianOperator op = KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(as_cols(p));
+  const Eigen::MatrixXd L(op.stiffness);
+  CHECK((L - L.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((L * Eigen::VectorXd::Ones(L.rows())).cwiseAbs().maxCoeff() < 1e-12);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(L);
+  CHECK(eig.eigenvalues().minCoeff() > -1e-10);
+  CHECK(op.mass.size() == 0);
+}
+
+TEST_CASE("the eigensolver helper: dense and Spectra agree, A-orthonormal, never shift 0", "[laplacian]") {
+  const Points p = test::noisy(test::sphere(400, 1.0, 3), 0.01, 4);
+  LaplacianOperator op = KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(as_cols(p));
+  for (const bool with_mass : {false, true}) {
+    if (with_mass) op.mass = Eigen::VectorXd::LinSpaced(400, 0.5, 2.0);
+    SpectralSettings dense, sparse;
+    dense.eigenvectors = sparse.eigenvectors = 20;
+    dense.dense_below = 1000;
+    sparse.dense_below = 2;
+    const SpectralBasis a = spectral_basis(op, dense), b = spectral_basis(op, sparse);
+    REQUIRE(a.vectors.cols() == 20);
+    REQUIRE(b.vectors.cols() == 20);
+    CHECK((a.eigenvalues - b.eigenvalues).cwiseAbs().maxCoeff() < 1e-7);
+    CHECK(a.eigenvalues(0) == Approx(0.0).margin(1e-9));
+    const Eigen::VectorXd A = with_mass ? op.mass : Eigen::VectorXd::Ones(400);
+    const Eigen::MatrixXd gram = b.vectors.transpose() * A.asDiagonal() * b.vectors;
+    CHECK((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-8);
+    // The first eigenvector is constant (the null space of S, in either inner product).
+    const Eigen::VectorXd phi0 = b.vectors.col(0);
+    CHECK((phi0.array() - phi0.mean()).abs().maxCoeff() < 1e-6);
+    // Each dense eigenvector matches its Spectra twin up to sign (eigenvalues 1..19 are simple here).
+    for (int k = 1; k < 6; ++k) CHECK(std::abs(a.vectors.col(k).dot(A.asDiagonal() * b.vectors.col(k))) == Approx(1.0).epsilon(1e-5));
+  }
+  SpectralSettings all;
+  all.eigenvectors = 1000;
+  CHECK(spectral_basis(op, all).vectors.cols() == 399);  // K < n
+}

@@ -1,0 +1,71 @@
+#include "pcsd/baselines/mls.hpp"
+#include "pcsd/pipeline/run_config.hpp"
+#include "support/shapes.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace pcsd;
+
+namespace {
+/// A fast but complete configuration for small synthetic clouds (every stage runs, both phases).
+RunConfig small_config(std::vector<std::string> sets) {
+  sets.insert(sets.begin(), {"similarity.window=40", "laplacian.eigenvectors=20"});
+  return RunConfig::load("", sets);
+}
+template <class Dist>
+double mse(const Points& p, Dist dist) {
+  double s = 0;
+  for (const auto& x : p) s += dist(x) * dist(x);
+  return s / static_cast<double>(p.size());
+}
+}  // namespace
+
+TEST_CASE("end to end: the collaborative method cuts the error on a noisy sphere at least 3x", "[pipeline]") {
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  const Points noisy = test::noisy(test::sphere(2500, 1.0, 1), 0.02, 2);
+  RunSummary summary;
+  const Points out = denoise(small_config({"noise.sigma=0.02"}), Cloud{noisy, {}}, 2, &summary);
+  REQUIRE(out.size() == noisy.size());
+  INFO(summary.to_text());
+  CHECK(mse(out, dist) * 3.0 < mse(noisy, dist));
+  CHECK(std::get<long long>(*summary.find("phase2.points_without_estimate")) == 0);
+  CHECK(std::get<double>(*summary.find("phase1.mean_group_size")) > 4.0);
+}
+
+TEST_CASE("end to end on a noisy cube: 3x lower error, and edges sharper than MLS", "[pipeline]") {
+  const double s = 1.0;
+  const auto dist = [&](const Vec3& x) { return test::cube_distance(x, s); };
+  const Points clean = test::cube(4000, s, 3);
+  const Points noisy = test::noisy(clean, 0.01, 4);
+  const Points out = denoise(small_config({"noise.sigma=0.01"}), Cloud{noisy, {}}, 2, nullptr);
+  RunContext ctx;
+  ctx.threads = 2;
+  const Points mls = MlsDenoiser(MlsDenoiser::Params{}).denoise(Cloud{noisy, {}}, ctx);
+  CHECK(mse(out, dist) * 3.0 < mse(noisy, dist));
+  // Points whose clean position is within 0.05 of an edge.
+  Points near_out, near_mls;
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    const Vec3 a = clean[i].cwiseAbs();
+    int on_edge = 0;
+    for (int d = 0; d < 3; ++d) on_edge += a[d] > s / 2 - 0.05 ? 1 : 0;
+    if (on_edge >= 2) near_out.push_back(out[i]), near_mls.push_back(mls[i]);
+  }
+  REQUIRE(near_out.size() > 100);
+  INFO("edges: pcsd " << mse(near_out, dist) << " mls " << mse(near_mls, dist));
+  CHECK(mse(near_out, dist) < mse(near_mls, dist));
+}
+
+TEST_CASE("the output does not depend on the thread count", "[pipeline]") {
+  const Points noisy = test::noisy(test::sphere(1500, 1.0, 5), 0.02, 6);
+  const RunConfig c = small_config({"noise.sigma=auto"});
+  CHECK(denoise(c, Cloud{noisy, {}}, 1, nullptr) == denoise(c, Cloud{noisy, {}}, 3, nullptr));
+}
+
+TEST_CASE("degenerate clouds come back finite", "[pipeline]") {
+  for (const Points& p : {Points(40, Vec3(1, 2, 3)), test::plane(200, 1.0, 7),
+                          [] { Points l; for (int i = 0; i < 60; ++i) l.emplace_back(0.01 * i, 0.0, 0.0); return l; }()}) {
+    const Points out = denoise(small_config({}), Cloud{p, {}}, 2, nullptr);
+    REQUIRE(out.size() == p.size());
+    for (const auto& x : out) REQUIRE(x.allFinite());
+  }
+}
