@@ -7,7 +7,8 @@ add_executable(pcsd_tests
   baselines/test_mls.cpp
   sampling/test_fps.cpp similarity/test_icp.cpp laplacian/test_laplacian.cpp shrinkage/test_shrinkage.cpp
   aggregation/test_aggregation.cpp
-  pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp)
+  pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp
+  pipeline/test_coefficient_noise.cpp)
 target_include_directories(pcsd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcsd_tests PRIVATE pcsd::pipeline pcsd::metrics Catch2::Catch2)
 target_compile_definitions(pcsd_tests PRIVATE PCSD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

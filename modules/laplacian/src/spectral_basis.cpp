@@ -17,12 +17,6 @@ Eigen::VectorXd SpectralBasis::coefficients(const Eigen::VectorXd& f) const {
   return vectors.transpose() * mass.cwiseProduct(f);
 }
 
-double SpectralBasis::noise_scale() const {
-  // Cov(Φᵀ A ε) = σ² Φᵀ A² Φ; for ΦᵀAΦ = I its diagonal averages Σa²/Σa.
-  if (mass.size() == 0) return 1.0;
-  return std::sqrt(mass.squaredNorm() / mass.sum());
-}
-
 SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings& settings) {
   const Eigen::Index n = op.stiffness.rows();
   PCSD_CHECK(n >= 2 && op.stiffness.cols() == n, "a Laplacian needs a square matrix on at least 2 points");

@@ -1,4 +1,5 @@
 #include "pcsd/pipeline/collaborative.hpp"
+#include "pcsd/pipeline/coefficient_noise.hpp"
 
 #include "pcsd/aggregation/weighted_mean.hpp"
 #include "pcsd/core/geometry.hpp"
@@ -17,14 +18,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-/// One member of a collaborative group (eq. 2): a patch and the transform placing it on the reference.
-struct Member {
-  Index centre;
-  std::vector<Index> points;
-  RigidTransform transform;
-  double distance;
-};
 
 /// One estimate of one point by one group, with its aggregation weight.
 struct Estimate {
@@ -224,13 +217,14 @@ GroupResult Phase::process(Index seed) const {
   double quality[3] = {1, 1, 1};
   try {
     const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
-    const double sigma_c = data_.sigma * basis.noise_scale();
+    const Eigen::Matrix3Xd noise = coefficient_noise(basis, group, E, data_.sigma);
     for (int d = 0; d < 3; ++d) {
       const Eigen::VectorXd f = Fl.row(d).transpose();
       const Eigen::VectorXd coeff = basis.coefficients(f);
       Eigen::VectorXd oracle_coeff;
       if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
-      const Eigen::VectorXd shrunk = shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, sigma_c);
+      const Eigen::VectorXd shrunk =
+          shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, noise.row(d).transpose());
       const Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
       estimate.row(d) = f_hat.transpose();
       const double norm = f.norm();
@@ -297,7 +291,11 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
   Points pilot;
   {
     StageTimer timer(ctx.summary, "pilot");
-    pilot = params_.pilot.make()->denoise(noisy, ctx);
+    RunSummary pilot_summary;  // the pilot's own figures, kept apart from this run's
+    RunContext pilot_ctx = ctx;
+    pilot_ctx.summary = ctx.summary ? &pilot_summary : nullptr;
+    pilot = params_.pilot.make()->denoise(noisy, pilot_ctx);
+    if (ctx.summary) ctx.summary->merge(pilot_summary, "pilot.");
   }
   const PhaseData one{pilot, noisy.points, nullptr, ctx.sigma, spacing};
   Points phase1 = Phase(params_.phases[0], one, 0, ctx).run();

@@ -17,6 +17,10 @@ class RunSummary {
   void set(const std::string& key, Value value);
   /// Adds seconds to a stage's time ("time.<stage>").
   void add_time(const std::string& stage, double seconds);
+  /// Adds every entry of `other` under `prefix` (e.g. a pilot's figures as "pilot.…").
+  void merge(const RunSummary& other, const std::string& prefix) {
+    for (const auto& kv : other.entries_) set(prefix + kv.first, kv.second);
+  }
   const std::vector<std::pair<std::string, Value>>& entries() const { return entries_; }
   const Value* find(const std::string& key) const;
 

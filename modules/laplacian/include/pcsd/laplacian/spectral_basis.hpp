@@ -27,8 +27,6 @@ struct SpectralBasis {
   Eigen::VectorXd mass;         ///< A's diagonal (empty: A = I)
   /// Coefficients of f (eq. 3): Φᵀ A f.
   Eigen::VectorXd coefficients(const Eigen::VectorXd& f) const;
-  /// Std of each coefficient of i.i.d. noise of unit std: 1 for the l2 basis, √(Σa²/Σa) with a mass.
-  double noise_scale() const;
 };
 
 /// Solves for the first min(K, n − 1) eigenpairs; throws pcsd::Error when the solver fails.

@@ -13,12 +13,13 @@ class HardThreshold : public Shrinkage {
     template <class V>
     void visit(V& v) {
       using namespace config;
-      v("lambda", lambda, "τ = λσ_c, σ_c the noise std of one coefficient (BM3D's λ_3D = 2.7)", non_negative());
+      v("lambda", lambda, "τ_k = λσ_k, σ_k the noise std of coefficient k (BM3D's λ_3D = 2.7)", non_negative());
       v("keep_first", keep_first, "never threshold the first (lowest-frequency) coefficient");
     }
   };
   explicit HardThreshold(const Params& params) : params_(params) {}
-  Eigen::VectorXd apply(const Eigen::VectorXd& noisy, const Eigen::VectorXd* oracle, double sigma) const override;
+  Eigen::VectorXd apply(const Eigen::VectorXd& noisy, const Eigen::VectorXd* oracle,
+                        const Eigen::VectorXd& sigma) const override;
 
  private:
   Params params_;

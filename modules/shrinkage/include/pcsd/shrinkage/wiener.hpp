@@ -17,13 +17,14 @@ class WienerShrinkage : public Shrinkage {
     template <class V>
     void visit(V& v) {
       using namespace config;
-      v("noise", noise, "noise power: `paper` (c_orig − c_den)² (eq. 10), or `sigma` σ_c² (BM3D)",
+      v("noise", noise, "noise power: `paper` (c_orig − c_den)² (eq. 10), or `sigma` σ_k² (BM3D)",
         one_of({"paper", "sigma"}));
       v("keep_first", keep_first, "never shrink the first (lowest-frequency) coefficient");
     }
   };
   explicit WienerShrinkage(const Params& params) : params_(params) {}
-  Eigen::VectorXd apply(const Eigen::VectorXd& noisy, const Eigen::VectorXd* oracle, double sigma) const override;
+  Eigen::VectorXd apply(const Eigen::VectorXd& noisy, const Eigen::VectorXd* oracle,
+                        const Eigen::VectorXd& sigma) const override;
   bool needs_oracle() const override { return true; }
 
  private:

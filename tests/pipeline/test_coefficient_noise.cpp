@@ -1,0 +1,38 @@
+#include "pcsd/laplacian/knn_graph.hpp"
+#include "pcsd/pipeline/coefficient_noise.hpp"
+#include "support/shapes.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+using namespace pcsd;
+
+TEST_CASE("coefficient noise: σ for distinct points, more where members repeat points", "[pipeline]") {
+  const Points p = test::plane(100, 1.0, 1);
+  std::vector<Index> idx(100);
+  for (Index i = 0; i < 100; ++i) idx[i] = i;
+  const Mat3 E = Eigen::AngleAxisd(0.3, Vec3(1, 1, 0).normalized()).toRotationMatrix();
+  auto basis_of = [&](std::size_t copies) {
+    Eigen::Matrix3Xd pts(3, static_cast<Eigen::Index>(100 * copies));
+    for (std::size_t c = 0; c < copies; ++c)
+      for (Index i = 0; i < 100; ++i) pts.col(static_cast<Eigen::Index>(c * 100 + i)) = p[i] + 1e-3 * c * Vec3::UnitZ();
+    SpectralSettings s;
+    s.eigenvectors = 10;
+    return spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+  };
+  const double sigma = 0.3;
+  const Eigen::Matrix3Xd one = coefficient_noise(basis_of(1), {Member{0, idx, RigidTransform{}, 0.0}}, E, sigma);
+  CHECK((one.array() - sigma).abs().maxCoeff() < 1e-12);  // an orthonormal basis keeps white noise white
+  // Two copies of the same points: the constant eigenvector's coefficient adds both copies' noise.
+  const RigidTransform turned{Eigen::AngleAxisd(0.5, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero()};
+  const Eigen::Matrix3Xd two =
+      coefficient_noise(basis_of(2), {Member{0, idx, RigidTransform{}, 0.0}, Member{1, idx, RigidTransform{}, 0.0}}, E, sigma);
+  CHECK(two(0, 0) == Approx(sigma * std::sqrt(2.0)).epsilon(1e-9));
+  CHECK((two.array() >= sigma - 1e-12).all());
+  // A rotated copy's noise is mixed between coordinates, so it correlates less: between σ and σ√2.
+  const Eigen::Matrix3Xd mixed =
+      coefficient_noise(basis_of(2), {Member{0, idx, RigidTransform{}, 0.0}, Member{1, idx, turned, 0.0}}, Mat3::Identity(), sigma);
+  CHECK(mixed(0, 0) < two(0, 0) - 1e-3);
+  CHECK(mixed(2, 0) == Approx(sigma * std::sqrt(2.0)).epsilon(1e-9));  // rotation about z leaves z alone
+}
