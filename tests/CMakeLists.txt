@@ -5,13 +5,14 @@ add_executable(pcsd_tests
   core/test_config.cpp core/test_registry.cpp core/test_io.cpp core/test_kdtree.cpp
   metrics/test_metrics.cpp
   baselines/test_mls.cpp
-  sampling/test_fps.cpp similarity/test_icp.cpp laplacian/test_laplacian.cpp shrinkage/test_shrinkage.cpp
+  sampling/test_fps.cpp laplacian/test_laplacian.cpp shrinkage/test_shrinkage.cpp
   aggregation/test_aggregation.cpp
   pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp
-  pipeline/test_coefficient_noise.cpp)
+  pipeline/test_coefficient_noise.cpp pipeline/test_plugin.cpp
+  contracts/test_contracts.cpp)
 target_include_directories(pcsd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcsd_tests PRIVATE pcsd::pipeline pcsd::metrics Catch2::Catch2)
-target_compile_definitions(pcsd_tests PRIVATE PCSD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(pcsd_tests PRIVATE PCSD_DATA_DIR="${PROJECT_SOURCE_DIR}/data" PCSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pcsd_set_warnings(pcsd_tests)
 set_target_properties(pcsd_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 catch_discover_tests(pcsd_tests)

@@ -1,3 +1,3 @@
 pcsd_add_module(sampling
-  SOURCES src/fps.cpp src/register.cpp
+  SOURCES src/ess.cpp src/fps.cpp src/register.cpp
   DEPS pcsd::core)

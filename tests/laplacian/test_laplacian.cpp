@@ -16,17 +16,6 @@ Eigen::Matrix3Xd as_cols(const Points& p) {
 }
 }  // namespace
 
-TEST_CASE("kNN-graph Laplacian: symmetric, PSD, constant null vector", "[laplacian]") {
-  const Points p = test::noisy(test::plane(300, 1.0, 1), 0.01, 2);
-  const LaplacianOperator op = KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(as_cols(p));
-  const Eigen::MatrixXd L(op.stiffness);
-  CHECK((L - L.transpose()).cwiseAbs().maxCoeff() < 1e-12);
-  CHECK((L * Eigen::VectorXd::Ones(L.rows())).cwiseAbs().maxCoeff() < 1e-12);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(L);
-  CHECK(eig.eigenvalues().minCoeff() > -1e-10);
-  CHECK(op.mass.size() == 0);
-}
-
 TEST_CASE("the eigensolver helper: dense and Spectra agree, A-orthonormal, never shift 0", "[laplacian]") {
   const Points p = test::noisy(test::sphere(400, 1.0, 3), 0.01, 4);
   LaplacianOperator op = KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(as_cols(p));

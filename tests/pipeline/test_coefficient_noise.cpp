@@ -22,17 +22,21 @@ TEST_CASE("coefficient noise: σ for distinct points, more where members repeat 
     return spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
   };
   const double sigma = 0.3;
-  const Eigen::Matrix3Xd one = coefficient_noise(basis_of(1), {Member{0, idx, RigidTransform{}, 0.0}}, E, sigma);
+  std::vector<Index> src1(idx), src2(idx);
+  src2.insert(src2.end(), idx.begin(), idx.end());
+  const std::vector<std::size_t> mem1(100, 0);
+  std::vector<std::size_t> mem2(200, 0);
+  std::fill(mem2.begin() + 100, mem2.end(), 1);
+  const Mat3 I = Mat3::Identity();
+  const Eigen::Matrix3Xd one = coefficient_noise(basis_of(1), src1, mem1, {I}, E, sigma);
   CHECK((one.array() - sigma).abs().maxCoeff() < 1e-12);  // an orthonormal basis keeps white noise white
   // Two copies of the same points: the constant eigenvector's coefficient adds both copies' noise.
   const RigidTransform turned{Eigen::AngleAxisd(0.5, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero()};
-  const Eigen::Matrix3Xd two =
-      coefficient_noise(basis_of(2), {Member{0, idx, RigidTransform{}, 0.0}, Member{1, idx, RigidTransform{}, 0.0}}, E, sigma);
+  const Eigen::Matrix3Xd two = coefficient_noise(basis_of(2), src2, mem2, {I, I}, E, sigma);
   CHECK(two(0, 0) == Approx(sigma * std::sqrt(2.0)).epsilon(1e-9));
   CHECK((two.array() >= sigma - 1e-12).all());
   // A rotated copy's noise is mixed between coordinates, so it correlates less: between σ and σ√2.
-  const Eigen::Matrix3Xd mixed =
-      coefficient_noise(basis_of(2), {Member{0, idx, RigidTransform{}, 0.0}, Member{1, idx, turned, 0.0}}, Mat3::Identity(), sigma);
+  const Eigen::Matrix3Xd mixed = coefficient_noise(basis_of(2), src2, mem2, {I, turned.R}, I, sigma);
   CHECK(mixed(0, 0) < two(0, 0) - 1e-3);
   CHECK(mixed(2, 0) == Approx(sigma * std::sqrt(2.0)).epsilon(1e-9));  // rotation about z leaves z alone
 }

@@ -1,4 +1,7 @@
 #include "pcsd/pipeline/run_config.hpp"
+#include "support/files.hpp"
+
+#include <filesystem>
 
 #include <catch2/catch.hpp>
 
@@ -42,7 +45,7 @@ TEST_CASE("phase sections override shared ones key by key", "[pipeline][config]"
 TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   CHECK_THROWS_WITH(from("similarity: {max_grop: 4}"), Contains("similarity.max_grop") && Contains("did you mean 'max_group'"));
   CHECK_THROWS_WITH(from("", {"similarity.max_group=0"}), Contains("similarity.max_group (--set)") && Contains(">= 1"));
-  CHECK_THROWS_WITH(from("", {"laplacian.type=cotan"}), Contains("laplacian.type") && Contains("registered: knn_graph"));
+  CHECK_THROWS_WITH(from("", {"laplacian.type=cotan"}), Contains("laplacian.type") && Contains("registered: belkin, knn_graph"));
   CHECK_THROWS_WITH(from("", {"phase2.laplacian.k=0"}), Contains("phase2.laplacian.k"));
   CHECK_THROWS_WITH(from("phase1: {window: 3}"), Contains("phase1.window") && Contains("unknown key"));
   CHECK_THROWS_WITH(from("shrinkage: {type: wiener}"), Contains("shrinkage") && Contains("phase1"));
@@ -51,4 +54,44 @@ TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   // A baseline's section is validated even when another method is selected.
   CHECK_THROWS_WITH(from("mls: {radius: -1}"), Contains("mls.radius"));
   CHECK_THROWS_WITH(from("", {"pilot.type=pcsd", "pilot.pipeline.phases=9"}), Contains("pilot.pipeline.phases"));
+}
+
+TEST_CASE("every shipped config loads, and each ablation differs from the default in one section only", "[pipeline][config]") {
+  const std::string configs = std::string(PCSD_SOURCE_DIR) + "/configs";
+  const YAML::Node base = RunConfig::load(configs + "/default.yaml").to_yaml();
+  for (const char* f : {"default.yaml", "paper.yaml", "mls.yaml"}) CHECK_NOTHROW(RunConfig::load(configs + "/" + f));
+  std::size_t ablations = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(configs + "/ablations")) {
+    INFO(entry.path());
+    const YAML::Node y = RunConfig::load(entry.path().string()).to_yaml();
+    std::vector<std::string> changed;
+    for (const auto& kv : y)
+      if (config::emit(kv.second) != config::emit(base[kv.first.Scalar()])) changed.push_back(kv.first.Scalar());
+    CHECK(changed.size() == 1);
+    ++ablations;
+  }
+  CHECK(ablations >= 8);
+}
+
+TEST_CASE("configs extend others: merged by section, a new type replaces, ~ removes, errors name the right file", "[config]") {
+  test::TempDir dir;
+  test::write_bytes(dir.file("base.yaml"), "mls:\n  radius: 3\n  order: 2\nsimilarity:\n  type: quadratic_distance\n  damping: 0.001\n  window: 50\n");
+  test::write_bytes(dir.file("child.yaml"), "extends: base.yaml\nmls:\n  order: 1\nsimilarity:\n  type: ceres_point_to_plane\n");
+  const YAML::Node y = RunConfig::load(dir.file("child.yaml"), {"method=mls"}).to_yaml();
+  CHECK(y["mls"]["radius"].as<double>() == 3.0);
+  CHECK(y["mls"]["order"].as<int>() == 1);
+  const YAML::Node c = RunConfig::load(dir.file("child.yaml")).to_yaml();
+  CHECK(c["similarity"]["type"].as<std::string>() == "ceres_point_to_plane");
+  CHECK(c["similarity"]["window"].as<int>() == 200);  // replaced, not merged: the default again
+  test::write_bytes(dir.file("drop.yaml"), "extends: base.yaml\nmls:\n  radius: ~\n");
+  CHECK(RunConfig::load(dir.file("drop.yaml"), {"method=mls"}).to_yaml()["mls"]["radius"].as<double>() == 4.5);
+  test::write_bytes(dir.file("bad_child.yaml"), "extends: base.yaml\n\nmls:\n  order: 7\n");
+  CHECK_THROWS_WITH(RunConfig::load(dir.file("bad_child.yaml")), Contains("mls.order (" + dir.file("bad_child.yaml") + ":4)"));
+  test::write_bytes(dir.file("bad_base.yaml"), "mls:\n  ordr: 1\n");
+  test::write_bytes(dir.file("uses_bad.yaml"), "extends: bad_base.yaml\n");
+  CHECK_THROWS_WITH(RunConfig::load(dir.file("uses_bad.yaml")), Contains("mls.ordr (" + dir.file("bad_base.yaml") + ":2)"));
+  test::write_bytes(dir.file("loop.yaml"), "extends: loop.yaml\n");
+  CHECK_THROWS_WITH(RunConfig::load(dir.file("loop.yaml")), Contains("too deep"));
+  test::write_bytes(dir.file("gone.yaml"), "extends: missing.yaml\n");
+  CHECK_THROWS_WITH(RunConfig::load(dir.file("gone.yaml")), Contains("missing.yaml") && Contains("cannot open"));
 }

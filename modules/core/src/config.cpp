@@ -26,6 +26,16 @@ YAML::Node get(const YAML::Node& map, const std::string& key) {
 
 Section Section::child(const std::string& key) const { return Section{get(node, key), key_path(key), source}; }
 
+const std::string& Source::file_of(const std::string& path) const {
+  for (std::string p = path;;) {
+    const auto it = origin.find(p);
+    if (it != origin.end()) return it->second;
+    const auto dot = p.find_last_of('.');
+    if (dot == std::string::npos) return file;
+    p.resize(dot);
+  }
+}
+
 std::string Section::describe(const std::string& key) const {
   const std::string p = key.empty() ? (path.empty() ? std::string("config") : path) : key_path(key);
   for (const auto& o : source->overridden)
@@ -33,8 +43,8 @@ std::string Section::describe(const std::string& key) const {
   // The node of `key`, or of this section, gives the line.
   YAML::Node at = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : get(node, key);
   if (!at.IsDefined() && node.IsDefined()) at.reset(node);
-  if (!source->file.empty() && at.IsDefined() && at.Mark().line >= 0)
-    return fmt::format("{} ({}:{})", p, source->file, at.Mark().line + 1);
+  const std::string& file = source->file_of(p);
+  if (!file.empty() && at.IsDefined() && at.Mark().line >= 0) return fmt::format("{} ({}:{})", p, file, at.Mark().line + 1);
   return p;
 }
 
@@ -233,22 +243,70 @@ void apply_assignment(YAML::Node& root, const std::string& assignment, Source& s
   source.overridden.insert(path);
 }
 
+YAML::Node merge_over(const YAML::Node& base, const YAML::Node& over) {
+  // The result shares the inputs' nodes (only merged maps are new), so values keep their file marks.
+  if (!over.IsMap() || !base.IsMap()) return over;
+  const YAML::Node bt = get(base, "type"), ot = get(over, "type");
+  if (ot.IsDefined() && bt.IsDefined() && ot.IsScalar() && bt.IsScalar() && ot.Scalar() != bt.Scalar()) return over;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : base)
+    if (!get(over, kv.first.Scalar()).IsDefined()) out[kv.first.Scalar()] = kv.second;
+  for (const auto& kv : over) {
+    if (kv.second.IsNull()) continue;  // `key: ~` removes an inherited key
+    const YAML::Node inherited = get(base, kv.first.Scalar());
+    out[kv.first.Scalar()] = inherited.IsDefined() ? merge_over(inherited, kv.second) : kv.second;
+  }
+  return out;
+}
+
+namespace {
+
+/// Records which file every key path of `node` came from.
+void record_origin(const YAML::Node& node, const std::string& path, const std::string& file, Source& source) {
+  if (!path.empty()) source.origin[path] = file;
+  if (!node.IsMap()) return;
+  for (const auto& kv : node)
+    if (kv.first.IsScalar()) record_origin(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), file, source);
+}
+
+YAML::Node load_file(const std::string& file, Source& source, int depth) {
+  if (depth > 16) throw ConfigError("config file '" + file + "': `extends:` chain too deep (a cycle?)");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError("config file '" + file + "': cannot open it");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(fmt::format("config file '{}' line {}: not valid YAML: {}", file, e.mark.line + 1, e.msg));
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap())
+    throw ConfigError("config file '" + file + "': " + detail::type_error(root, "a map of sections at the top level"));
+  record_origin(root, "", file, source);
+  const YAML::Node extends = get(root, "extends");
+  if (!extends.IsDefined()) return root;
+  if (!extends.IsScalar() || extends.Scalar().empty())
+    throw ConfigError(fmt::format("extends ({}:{}): {}", file, extends.Mark().line + 1,
+                                  detail::type_error(extends, "the path of a config file")));
+  std::string base = extends.Scalar();
+  if (base.front() != '/') {
+    const auto slash = file.find_last_of('/');
+    if (slash != std::string::npos) base = file.substr(0, slash + 1) + base;
+  }
+  root.remove("extends");
+  // Keys of this file win over the base's: record them again after the base's.
+  YAML::Node merged = merge_over(load_file(base, source, depth + 1), root);
+  record_origin(root, "", file, source);
+  return merged;
+}
+
+}  // namespace
+
 Section load(const std::string& file, const std::vector<std::string>& assignments) {
   auto source = std::make_shared<Source>();
   source->file = file;
   YAML::Node root(YAML::NodeType::Map);
-  if (!file.empty()) {
-    try {
-      root = YAML::LoadFile(file);
-    } catch (const YAML::BadFile&) {
-      throw ConfigError("config file '" + file + "': cannot open it");
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(fmt::format("config file '{}' line {}: not valid YAML: {}", file, e.mark.line + 1, e.msg));
-    }
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap())
-      throw ConfigError("config file '" + file + "': " + detail::type_error(root, "a map of sections at the top level"));
-  }
+  if (!file.empty()) root = load_file(file, *source, 0);
   for (const auto& a : assignments) apply_assignment(root, a, *source);
   return Section{root, "", source};
 }

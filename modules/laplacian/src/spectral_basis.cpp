@@ -3,6 +3,7 @@
 #include "pcsd/core/error.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SparseCore>
 #include <Spectra/MatOp/SparseSymShiftSolve.h>
 #include <Spectra/SymEigsShiftSolver.h>
@@ -22,6 +23,10 @@ SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings
   PCSD_CHECK(n >= 2 && op.stiffness.cols() == n, "a Laplacian needs a square matrix on at least 2 points");
   PCSD_CHECK(op.mass.size() == 0 || op.mass.size() == n, "mass must have one entry per point");
   PCSD_CHECK(op.mass.size() == 0 || op.mass.minCoeff() > 0.0, "mass must be positive");
+  // The basis is reconstructed through A^{-1/2}: a point with a vanishing mass (isolated in its patch)
+  // would turn round-off in ψ into arbitrarily large values.
+  if (op.mass.size() && op.mass.maxCoeff() > 1e8 * op.mass.minCoeff())
+    throw Error("Laplacian mass spans more than 8 orders of magnitude (an isolated point?)");
   const Eigen::Index k = std::min<Eigen::Index>(settings.eigenvectors, n - 1);
 
   // With a diagonal mass, S φ = λ A φ is the standard problem M ψ = λ ψ for M = A^{-1/2} S A^{-1/2},
@@ -53,6 +58,12 @@ SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings
     basis.vectors = eigs.eigenvectors();
   }
   if (op.mass.size()) basis.vectors = inv_sqrt_mass.asDiagonal() * basis.vectors;
+  if (op.mass.size() && settings.inner_product == "l2") {
+    // The same span, orthonormal in l2: coefficients Φᵀf, and white noise stays white.
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis.vectors);
+    basis.vectors = qr.householderQ() * Eigen::MatrixXd::Identity(n, k);
+    basis.mass.resize(0);
+  }
   if (!basis.vectors.allFinite()) throw Error("eigensolver returned non-finite vectors");
   return basis;
 }

@@ -7,6 +7,7 @@
 #include "pcsd/sampling/register.hpp"
 #include "pcsd/shrinkage/register.hpp"
 #include "pcsd/similarity/register.hpp"
+#include "pcsd/support/register.hpp"
 
 #include <mutex>
 
@@ -20,6 +21,7 @@ void register_builtins() {
     register_laplacians();
     register_shrinkages();
     register_aggregations();
+    register_supports();
     register_baselines();
     CollaborativeDenoiser::register_denoiser();
   });

@@ -1,34 +1,33 @@
 #include "pcsd/pipeline/coefficient_noise.hpp"
 
+#include "pcsd/core/error.hpp"
+
 #include <algorithm>
 
 namespace pcsd {
 
-Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector<Member>& group, const Mat3& E,
-                                   double sigma) {
-  std::vector<Index> sources;
-  for (const Member& m : group) sources.insert(sources.end(), m.points.begin(), m.points.end());
-  std::vector<Index> order(sources);
+Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector<Index>& source,
+                                   const std::vector<std::size_t>& member, const std::vector<Mat3>& rotation,
+                                   const Mat3& E, double sigma) {
+  PCSD_CHECK(source.size() == static_cast<std::size_t>(basis.vectors.rows()) && member.size() == source.size(),
+             "one source and member per basis row");
+  std::vector<Index> order(source);
   std::sort(order.begin(), order.end());
   order.erase(std::unique(order.begin(), order.end()), order.end());
-  std::vector<std::size_t> slot(sources.size());
-  for (std::size_t c = 0; c < sources.size(); ++c)
-    slot[c] = static_cast<std::size_t>(std::lower_bound(order.begin(), order.end(), sources[c]) - order.begin());
-  std::vector<Mat3> mix(group.size());  // R_jᵀ E: columns map a local coordinate's noise to the source's
-  std::vector<std::size_t> member_of(sources.size());
-  for (std::size_t j = 0, c = 0; j < group.size(); ++j) {
-    mix[j] = group[j].transform.R.transpose() * E;
-    for (std::size_t i = 0; i < group[j].points.size(); ++i) member_of[c++] = j;
-  }
+  std::vector<std::size_t> slot(source.size());
+  for (std::size_t c = 0; c < source.size(); ++c)
+    slot[c] = static_cast<std::size_t>(std::lower_bound(order.begin(), order.end(), source[c]) - order.begin());
+  std::vector<Mat3> mix(rotation.size());  // R_jᵀ E: maps a local coordinate's noise back to the source's
+  for (std::size_t j = 0; j < rotation.size(); ++j) mix[j] = rotation[j].transpose() * E;
   const Eigen::Index K = basis.vectors.cols();
   Eigen::Matrix3Xd out(3, K);
   std::vector<Mat3> acc(order.size());
   for (Eigen::Index k = 0; k < K; ++k) {
     std::fill(acc.begin(), acc.end(), Mat3::Zero());
-    for (std::size_t c = 0; c < sources.size(); ++c) {
+    for (std::size_t c = 0; c < source.size(); ++c) {
       const Eigen::Index ci = static_cast<Eigen::Index>(c);
       const double w = basis.vectors(ci, k) * (basis.mass.size() ? basis.mass(ci) : 1.0);
-      acc[slot[c]] += w * mix[member_of[c]];
+      acc[slot[c]] += w * mix[member[c]];
     }
     Vec3 var = Vec3::Zero();
     for (const Mat3& a : acc) var += a.colwise().squaredNorm().transpose();
@@ -36,6 +35,5 @@ Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector
   }
   return out;
 }
-
 
 }  // namespace pcsd

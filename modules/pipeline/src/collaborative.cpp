@@ -19,6 +19,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// One member of a collaborative group (eq. 2): a patch and the transform placing it on the reference.
+struct Member {
+  Index centre;
+  std::vector<Index> points;
+  RigidTransform transform;
+  double distance;
+};
+
 /// One estimate of one point by one group, with its aggregation weight.
 struct Estimate {
   Index point;
@@ -32,6 +40,8 @@ struct GroupResult {
   double member_distance_sum = 0;  ///< over accepted members other than the reference
   bool skipped = false;            ///< too few points in the reference patch
   bool failed = false;             ///< the numerics failed; the group is dropped
+  bool boundary = false;           ///< estimated by the linear (boundary) estimator
+  double support_fraction = 1.0;   ///< share of the collaborative patch in the support
   double t_matching = 0, t_spectral = 0;
 };
 
@@ -67,6 +77,8 @@ class Phase {
   std::unique_ptr<Laplacian> laplacian_;
   std::unique_ptr<Shrinkage> shrinkage_;
   std::unique_ptr<Aggregation> aggregation_;
+  std::unique_ptr<SupportEstimator> support_;
+  bool on_boundary(const std::vector<Index>& patch, Index seed) const;
 };
 
 Points Phase::run() {
@@ -88,6 +100,7 @@ Points Phase::run() {
   laplacian_ = st_.laplacian.stage.make();
   shrinkage_ = st_.shrinkage.make();
   aggregation_ = st_.aggregation.make();
+  support_ = st_.support.make();
   if (shrinkage_->needs_oracle() && !data_.oracle)
     throw ConfigError("phase" + std::to_string(index_ + 1) + ".shrinkage: '" + st_.shrinkage.type +
                       "' needs a previous estimate as its oracle; use it in phase 2");
@@ -99,8 +112,8 @@ Points Phase::run() {
 
   WeightedMean mean(n);
   std::vector<Index> seeds;
-  std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0;
-  double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0;
+  std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0;
+  double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0, support = 0;
   for (;;) {
     const auto t0 = Clock::now();
     const SeedState state{guide, tree_, r0_, seeds, mean.weight_sum(), mean.weight_sq_sum(), ctx_.seed, ctx_.threads};
@@ -118,6 +131,8 @@ Points Phase::run() {
       if (g.failed) ++failed;
       if (g.skipped || g.failed) continue;
       ++groups;
+      boundary += g.boundary ? 1 : 0;
+      support += g.support_fraction;
       members += g.members;
       extra_members += g.members - 1;
       member_distance += g.member_distance_sum;
@@ -133,6 +148,8 @@ Points Phase::run() {
     summary->set(key("groups"), static_cast<long long>(groups));
     summary->set(key("mean_group_size"), groups ? static_cast<double>(members) / groups : 0.0);
     summary->set(key("mean_member_distance"), extra_members ? member_distance / extra_members : 0.0);
+    summary->set(key("mean_support_fraction"), groups ? support / groups : 0.0);
+    summary->set(key("boundary_groups"), static_cast<long long>(boundary));
     summary->set(key("skipped_groups"), static_cast<long long>(skipped));
     summary->set(key("failed_groups"), static_cast<long long>(failed));
     summary->set(key("points_without_estimate"), static_cast<long long>(without));
@@ -142,6 +159,28 @@ Points Phase::run() {
     summary->add_time(key("wall"), seconds_since(t_start));
   }
   return out;
+}
+
+/// A seed on the surface's boundary (open surfaces, scan borders): seen from the seed, its patch's points
+/// leave an angular gap wider than `max_gap` in the patch's tangent plane.
+bool Phase::on_boundary(const std::vector<Index>& patch, Index seed) const {
+  const Points& guide = data_.guide;
+  const Frame f = principal_frame(guide, patch);
+  std::vector<double> angles;
+  for (const Index i : patch) {
+    const Vec3 d = guide[i] - guide[seed];
+    const double u = d.dot(f.axes.col(0)), v = d.dot(f.axes.col(1));
+    if (u * u + v * v > 0.01 * r0_ * r0_) angles.push_back(std::atan2(v, u));
+  }
+  if (angles.size() < 3) return true;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * 3.14159265358979323846 - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  // A sparse interior patch can leave a wide gap by chance; a boundary also pushes the patch's centroid
+  // away from the seed (by 4r0/3π ≈ 0.42 r0 for a straight boundary).
+  const Vec3 offset = f.centroid - guide[seed];
+  const double lateral = std::hypot(offset.dot(f.axes.col(0)), offset.dot(f.axes.col(1)));
+  return gap > st_.boundary.max_gap * 3.14159265358979323846 / 180.0 && lateral > st_.boundary.min_offset * r0_;
 }
 
 GroupResult Phase::process(Index seed) const {
@@ -189,17 +228,23 @@ GroupResult Phase::process(Index seed) const {
   const auto t1 = Clock::now();
   result.t_matching = std::chrono::duration<double>(t1 - t0).count();
 
-  // The collaborative patch: every member's points mapped onto the reference (Section 2.1).
+  // The collaborative patch: every member's points mapped onto the reference (Section 2.1), each column
+  // remembering its source point and member.
   std::size_t N = 0;
   for (const Member& m : group) N += m.points.size();
   Eigen::Matrix3Xd G(3, static_cast<Eigen::Index>(N)), F(3, G.cols()), O(3, data_.oracle ? G.cols() : 0);
+  std::vector<Index> source(N);
+  std::vector<std::size_t> member(N);
   {
     Eigen::Index c = 0;
-    for (const Member& m : group)
-      for (const Index i : m.points) {
-        G.col(c) = m.transform(guide[i]);
-        F.col(c) = m.transform(data_.signal[i]);
-        if (data_.oracle) O.col(c) = m.transform((*data_.oracle)[i]);
+    for (std::size_t j = 0; j < group.size(); ++j)
+      for (const Index i : group[j].points) {
+        const RigidTransform& T = group[j].transform;
+        G.col(c) = T(guide[i]);
+        F.col(c) = T(data_.signal[i]);
+        if (data_.oracle) O.col(c) = T((*data_.oracle)[i]);
+        source[static_cast<std::size_t>(c)] = i;
+        member[static_cast<std::size_t>(c)] = j;
         ++c;
       }
   }
@@ -209,61 +254,89 @@ GroupResult Phase::process(Index seed) const {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Mat3 E;
   E << eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0);
-  const Eigen::Matrix3Xd Gl = E.transpose() * (G.colwise() - centroid);
-  const Eigen::Matrix3Xd Fl = E.transpose() * (F.colwise() - centroid);
-  const Eigen::Matrix3Xd Ol = data_.oracle ? Eigen::Matrix3Xd(E.transpose() * (O.colwise() - centroid)) : Eigen::Matrix3Xd();
+  const Eigen::Matrix3Xd Gall = E.transpose() * (G.colwise() - centroid);
+  const Eigen::Matrix3Xd Fall = E.transpose() * (F.colwise() - centroid);
 
-  Eigen::Matrix3Xd estimate(3, G.cols());
+  // The support: the columns the estimator works on (the seed is column 0, nearest its own patch centre).
+  const std::vector<Eigen::Index> keep = support_->select(Gall, Fall, 0, data_.sigma);
+  const Eigen::Index n = static_cast<Eigen::Index>(keep.size());
+  Eigen::Matrix3Xd Gl(3, n), Fl(3, n), Ol(3, data_.oracle ? n : 0);
+  std::vector<Index> kept_source(keep.size());
+  std::vector<std::size_t> kept_member(keep.size());
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const Eigen::Index from = keep[static_cast<std::size_t>(c)];
+    Gl.col(c) = Gall.col(from);
+    Fl.col(c) = Fall.col(from);
+    if (data_.oracle) Ol.col(c) = E.transpose() * (O.col(from) - centroid);
+    kept_source[static_cast<std::size_t>(c)] = source[static_cast<std::size_t>(from)];
+    kept_member[static_cast<std::size_t>(c)] = member[static_cast<std::size_t>(from)];
+  }
+  result.support_fraction = static_cast<double>(n) / static_cast<double>(N);
+
+  Eigen::Matrix3Xd estimate(3, n);
   double quality[3] = {1, 1, 1};
-  try {
-    const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
-    const Eigen::Matrix3Xd noise = coefficient_noise(basis, group, E, data_.sigma);
-    for (int d = 0; d < 3; ++d) {
-      const Eigen::VectorXd f = Fl.row(d).transpose();
-      const Eigen::VectorXd coeff = basis.coefficients(f);
-      Eigen::VectorXd oracle_coeff;
-      if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
-      const Eigen::VectorXd shrunk =
-          shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, noise.row(d).transpose());
-      const Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
-      estimate.row(d) = f_hat.transpose();
-      const double norm = f.norm();
-      quality[d] = norm > 0.0 ? f_hat.norm() / norm : 1.0;  // eq. (7)
+  if (st_.boundary.estimator == "linear" && on_boundary(group[0].points, seed)) {
+    // Section 2.2, "Handling boundaries": a plane fit instead of the spectral estimator, whose basis is
+    // unreliable there. Tangential coordinates are kept; the normal one is the fitted plane's height.
+    result.boundary = true;
+    Eigen::MatrixXd A(n, 3);
+    A << Eigen::VectorXd::Ones(n), Fl.row(0).transpose(), Fl.row(1).transpose();
+    const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(Eigen::VectorXd(Fl.row(2).transpose()));
+    estimate.topRows(2) = Fl.topRows(2);
+    estimate.row(2) = (A * plane).transpose();
+  } else {
+    try {
+      const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
+      std::vector<Mat3> rotations(group.size());
+      for (std::size_t j = 0; j < group.size(); ++j) rotations[j] = group[j].transform.R;
+      const Eigen::Matrix3Xd noise = coefficient_noise(basis, kept_source, kept_member, rotations, E, data_.sigma);
+      for (int d = 0; d < 3; ++d) {
+        const Eigen::VectorXd f = Fl.row(d).transpose();
+        const Eigen::VectorXd coeff = basis.coefficients(f);
+        Eigen::VectorXd oracle_coeff;
+        if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
+        const Eigen::VectorXd shrunk =
+            shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, noise.row(d).transpose());
+        const Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
+        estimate.row(d) = f_hat.transpose();
+        const double norm = f.norm();
+        quality[d] = norm > 0.0 ? f_hat.norm() / norm : 1.0;  // eq. (7)
+      }
+    } catch (const Error&) {
+      result.failed = true;
+      return result;
     }
-  } catch (const Error&) {
+  }
+  // No shrinkage moves a point by more than the patch size plus the noise: a group that does has failed
+  // numerically, and is dropped (and counted) rather than emitted.
+  if (!estimate.allFinite() || (estimate - Fl).colwise().norm().maxCoeff() > r0_ + 5.0 * data_.sigma) {
     result.failed = true;
     return result;
   }
-  if (!estimate.allFinite()) {
-    result.failed = true;
-    return result;
-  }
-  // Density of the collaborative patch around each point (for the inverse-density weight).
-  Points local(static_cast<std::size_t>(N));
-  for (Eigen::Index c = 0; c < Gl.cols(); ++c) local[static_cast<std::size_t>(c)] = Gl.col(c);
+  // Density of the support around each point (for the inverse-density weight).
+  Points local(static_cast<std::size_t>(n));
+  for (Eigen::Index c = 0; c < n; ++c) local[static_cast<std::size_t>(c)] = Gl.col(c);
   const KdTree local_tree(local);
 
-  result.estimates.reserve(N);
+  result.estimates.reserve(static_cast<std::size_t>(n));
   EstimateInfo info;
   info.patch_radius = r0_;
   info.sigma = data_.sigma;
   info.quality_normal = quality[2];
   info.quality_product = quality[0] * quality[1] * quality[2];
-  Eigen::Index c = 0;
-  for (std::size_t j = 0; j < group.size(); ++j) {
-    const Member& m = group[j];
-    const RigidTransform back = m.transform.inverse();
-    info.member_distance = m.distance;
+  std::vector<RigidTransform> back(group.size());
+  for (std::size_t j = 0; j < group.size(); ++j) back[j] = group[j].transform.inverse();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const std::size_t j = kept_member[static_cast<std::size_t>(c)];
+    const Index i = kept_source[static_cast<std::size_t>(c)];
+    local_tree.radius(local[static_cast<std::size_t>(c)], spacing_, nn);
+    info.density = static_cast<double>(nn.size());
+    info.distance_to_centre = (guide[i] - guide[group[j].centre]).norm();
+    info.member_distance = group[j].distance;
     info.in_reference = j == 0;
-    for (const Index i : m.points) {
-      local_tree.radius(local[static_cast<std::size_t>(c)], spacing_, nn);
-      info.density = static_cast<double>(nn.size());
-      info.distance_to_centre = (guide[i] - guide[m.centre]).norm();
-      const double w = aggregation_->weight(info);
-      // Back to the point's own place (Algorithm 1, step 8).
-      if (w > 0.0) result.estimates.push_back({i, back(centroid + E * estimate.col(c)), w});
-      ++c;
-    }
+    const double w = aggregation_->weight(info);
+    // Back to the point's own place (Algorithm 1, step 8).
+    if (w > 0.0) result.estimates.push_back({i, back[j](centroid + E * estimate.col(c)), w});
   }
   result.t_spectral = seconds_since(t1);
   return result;
@@ -309,12 +382,11 @@ void CollaborativeDenoiser::register_denoiser() {
   Registry<Denoiser>::Entry e;
   e.name = "pcsd";
   e.summary = "patch-collaborative spectral denoising (Algorithm 1): pilot, phase I, phase II";
-  e.resolve = [](const config::Section& s, std::vector<const char*> extra) {
-    extra.push_back("type");
+  e.resolve = [](const config::Section& s, const std::vector<const char*>& extra) {
     return CollaborativeParams::parse(s, extra).to_yaml();
   };
   e.create = [](const config::Section& s) -> std::unique_ptr<Denoiser> {
-    return std::make_unique<CollaborativeDenoiser>(CollaborativeParams::parse(s, {"type"}));
+    return std::make_unique<CollaborativeDenoiser>(CollaborativeParams::parse(s));
   };
   e.params = [] {
     std::vector<config::FieldDoc> rows;

@@ -12,14 +12,18 @@ void for_each_shared(PhaseStages& s, F&& f) {
   f("sampling", s.sampling);
   f("patch", s.patch);
   f("similarity", s.similarity);
+  f("support", s.support);
+  f("boundary", s.boundary);
   f("laplacian", s.laplacian);
   f("aggregation", s.aggregation);
 }
 
 template <class T>
 std::string default_type(const T& field) {
-  if constexpr (std::is_same_v<T, StageSpec<SeedSampler>> || std::is_same_v<T, StageSpec<Aggregation>>) return field.type;
-  else if constexpr (std::is_same_v<T, PatchSettings>) return {};
+  if constexpr (std::is_same_v<T, StageSpec<SeedSampler>> || std::is_same_v<T, StageSpec<Aggregation>> ||
+                std::is_same_v<T, StageSpec<SupportEstimator>>)
+    return field.type;
+  else if constexpr (std::is_same_v<T, PatchSettings> || std::is_same_v<T, BoundarySettings>) return {};
   else return field.stage.type;
 }
 

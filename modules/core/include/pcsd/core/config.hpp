@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -23,10 +24,13 @@
 
 namespace pcsd::config {
 
-/// Where values came from: the config file and the key paths set on the command line.
+/// Where values came from: the config file(s) and the key paths set on the command line.
 struct Source {
-  std::string file;                  ///< empty when there is no config file
+  std::string file;                  ///< the file given, empty when there is none
   std::set<std::string> overridden;  ///< key paths given with --set
+  std::map<std::string, std::string> origin;  ///< key path → the file (of an `extends:` chain) that set it
+  /// The file a key path's value came from (its own entry or its nearest section's); `file` otherwise.
+  const std::string& file_of(const std::string& path) const;
 };
 
 /// A (possibly absent) map node and its key path.
@@ -282,7 +286,13 @@ struct Codec<T, std::enable_if_t<is_visitable<T>::value>> {
 
 /// Loads `file` (empty: no file, all defaults) and applies `--set key.path=value` assignments; the value
 /// is parsed as YAML, so lists and maps work too. The result is the root section.
+/// A file may start from another: `extends: other.yaml` (relative to the file) loads that first and
+/// merges this file over it, section by section; a section naming a different `type:` replaces the
+/// inherited one, and a key set to `~` (null) is removed.
 Section load(const std::string& file, const std::vector<std::string>& assignments);
+
+/// `over` merged onto `base` by the rules of `extends:` (neither is modified).
+YAML::Node merge_over(const YAML::Node& base, const YAML::Node& over);
 
 /// Applies one `key.path=value` to a root map, creating sections as needed.
 void apply_assignment(YAML::Node& root, const std::string& assignment, Source& source);

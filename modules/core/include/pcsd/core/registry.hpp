@@ -66,11 +66,10 @@ class Registry {
     using P = typename Impl::Params;
     add(Entry{
         name, summary,
-        [](const config::Section& s, std::vector<const char*> extra) {
-          extra.push_back("type");
+        [](const config::Section& s, const std::vector<const char*>& extra) {
           return config::to_yaml(config::parse<P>(s, extra));
         },
-        [](const config::Section& s) -> std::unique_ptr<I> { return std::make_unique<Impl>(config::parse<P>(s, {"type"})); },
+        [](const config::Section& s) -> std::unique_ptr<I> { return std::make_unique<Impl>(config::parse<P>(s)); },
         [] { return config::describe(P{}); }});
   }
   /// Registers a hand-made entry (bindings whose parameters are not a C++ struct).
@@ -119,7 +118,9 @@ class Registry {
       if (n.IsScalar()) section.fail("", unknown(spec.type));
       section.fail("type", unknown(spec.type));
     }
-    spec.params = entries_.at(spec.type).resolve(params, extra);
+    std::vector<const char*> skip = extra;
+    skip.push_back("type");  // the stage section's own key
+    spec.params = entries_.at(spec.type).resolve(params, skip);
     return spec;
   }
   /// Builds `type` from a parameter map.

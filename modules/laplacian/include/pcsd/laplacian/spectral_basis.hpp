@@ -5,15 +5,22 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 namespace pcsd {
 
 /// Settings of the basis, in the `laplacian` section beside the operator's own parameters.
 struct SpectralSettings {
   int eigenvectors = 30;
   int dense_below = 200;
+  std::string inner_product = "mass";
   template <class V>
   void visit(V& v) {
     using namespace config;
+    v("inner_product", inner_product,
+      "coefficients (eq. 3) in the operator's `mass` inner product (ΦᵀAf), or `l2` (the basis re-orthonormalised "
+      "in l2; the paper's stated choice); the same for operators without a mass",
+      one_of({"mass", "l2"}));
     v("eigenvectors", eigenvectors, "K, the number of eigenvectors kept (paper: ≤ 100; capped at n − 1)",
       at_least(1));
     v("dense_below", dense_below,

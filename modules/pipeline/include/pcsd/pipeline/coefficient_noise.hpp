@@ -1,5 +1,5 @@
 #pragma once
-/// Collaborative groups and the noise of their spectral coefficients.
+/// The noise of a collaborative patch's spectral coefficients.
 #include "pcsd/core/types.hpp"
 #include "pcsd/laplacian/spectral_basis.hpp"
 
@@ -7,22 +7,16 @@
 
 namespace pcsd {
 
-/// One member of a collaborative group (eq. 2): a patch and the transform placing it on the reference.
-struct Member {
-  Index centre;
-  std::vector<Index> points;
-  RigidTransform transform;
-  double distance;
-};
-
 /// The noise std of every spectral coefficient of a collaborative patch (row d: coordinate function d in
 /// the local frame E, column k: eigenvector k), for i.i.d. noise of std σ on each source coordinate.
 /// A point of the collaborative patch is a copy of a source point moved by its member's rotation R_j, so
 /// its local noise is Eᵀ R_j ε_s; coefficient k of coordinate d sums Σ_c w_k(c) e_dᵀ Eᵀ R_j(c) ε_s(c) with
 /// w_k = A φ_k, and its variance is σ² Σ_s ‖Σ_{c copies s} w_k(c) R_j(c)ᵀ E e_d‖². Without repeated points
 /// this is σ for an l2-orthonormal basis; overlapping members repeat points, and thresholding at λσ would
-/// let their correlated noise through. The basis rows follow the members' points in order.
-Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector<Member>& group, const Mat3& E,
-                                   double sigma);
+/// let their correlated noise through. Row c of the basis is a copy of `source[c]` in member `member[c]`,
+/// whose rotation is `rotation[member[c]]`.
+Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector<Index>& source,
+                                   const std::vector<std::size_t>& member, const std::vector<Mat3>& rotation,
+                                   const Mat3& E, double sigma);
 
 }  // namespace pcsd

@@ -6,7 +6,7 @@
 /// YAML: its sections sit at the root of a run config (or inside `pilot:` when it is itself a pilot):
 ///   pipeline:    {phases}
 ///   pilot:       {type: <denoiser>, …}
-///   sampling, patch, similarity, laplacian, aggregation:  shared by both phases
+///   sampling, patch, similarity, support, boundary, laplacian, aggregation:  shared by both phases
 ///   phase1:, phase2:  per-phase `shrinkage` (defaults hard_threshold / wiener) and overrides of any
 ///                     shared section (merged key by key; a different `type:` replaces the section)
 #include "pcsd/aggregation/aggregation.hpp"
@@ -16,6 +16,7 @@
 #include "pcsd/sampling/seed_sampler.hpp"
 #include "pcsd/shrinkage/shrinkage.hpp"
 #include "pcsd/similarity/patch_matcher.hpp"
+#include "pcsd/support/support.hpp"
 
 #include <array>
 #include <set>
@@ -62,11 +63,30 @@ struct GroupSettings {
   }
 };
 
+/// Boundary handling (Section 2.2): groups whose seed lies on the surface's boundary.
+struct BoundarySettings {
+  std::string estimator = "linear";
+  double max_gap = 150.0;
+  double min_offset = 0.25;
+  template <class V>
+  void visit(V& v) {
+    using namespace config;
+    v("estimator", estimator, "`linear`: a plane fit replaces the spectral estimator there (the paper); `spectral`: no special case",
+      one_of({"linear", "spectral"}));
+    v("max_gap", max_gap, "a seed is on the boundary when its patch leaves an angular gap wider than this (degrees)…",
+      between(30.0, 360.0));
+    v("min_offset", min_offset, "…and its patch's centroid lies farther than this × r0 from it (tangentially)",
+      between(0.0, 1.0));
+  }
+};
+
 /// Everything one phase uses.
 struct PhaseStages {
   StageSpec<SeedSampler> sampling{"fps"};
   PatchSettings patch;
   StageWith<GroupSettings, PatchMatcher> similarity{"quadratic_distance"};
+  StageSpec<SupportEstimator> support{"all"};
+  BoundarySettings boundary;
   StageWith<SpectralSettings, Laplacian> laplacian{"knn_graph"};
   StageSpec<Aggregation> aggregation{"paper"};
   StageSpec<Shrinkage> shrinkage;

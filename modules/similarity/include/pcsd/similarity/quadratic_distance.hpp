@@ -9,21 +9,12 @@ namespace pcsd {
 class QuadraticDistanceMatcher : public PatchMatcher {
  public:
   struct Params : IcpSettings {
-    int curvature_neighbours = 16;
     double damping = 1e-6;
-    std::string distance = "symmetric";
     template <class V>
     void visit(V& v) {
-      using namespace config;
       IcpSettings::visit(v);
-      v("curvature_neighbours", curvature_neighbours, "neighbours of the quadric fits giving normals and curvatures",
-        between(6, 200));
       v("damping", damping, "Levenberg–Marquardt damping, relative to the mean diagonal (sliding planes)",
-        between(0.0, 1.0));
-      v("distance", distance,
-        "`one_sided`: RMS over candidate points; `symmetric`: also over reference points against the aligned "
-        "candidate, averaged",
-        one_of({"one_sided", "symmetric"}));
+        config::between(0.0, 1.0));
     }
   };
   explicit QuadraticDistanceMatcher(const Params& params) : params_(params) {}

@@ -1,0 +1,4 @@
+# Ablation: aggregation without the inverse-density weight.
+extends: ../default.yaml
+aggregation:
+  density: false
