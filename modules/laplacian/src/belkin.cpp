@@ -89,30 +89,52 @@ LaplacianOperator BelkinLaplacian::build(const Eigen::Matrix3Xd& points) const {
   const double t = h * h / 4.0;
 
   // Per-point area (the mass): Delaunay star in the tangent plane, or the kNN disc; a degenerate star
-  // (all neighbours on a line) falls back to the disc rule.
+  // (all neighbours on a line) falls back to the disc rule. A collaborative patch holds copies of the same
+  // point from overlapping members, nearly on top of each other: areas are computed among distinct
+  // positions and each position's area is shared by the copies there, so no mass collapses to zero.
+  const double same = 1e-3 * mean10;
   Eigen::VectorXd area(n);
   const std::size_t k = static_cast<std::size_t>(params_.area_neighbours);
   for (Eigen::Index i = 0; i < n; ++i) {
-    tree.knn(pts[static_cast<std::size_t>(i)], k + 1, nn);
-    const double rk2 = nn.empty() ? 0.0 : nn.back().dist2;
-    double a = kPi * rk2 / static_cast<double>(std::max<std::size_t>(1, nn.size() - 1));
-    if (params_.area == "delaunay" && nn.size() >= 4) {
-      std::vector<Index> idx;
-      for (const Neighbor& q : nn) idx.push_back(q.index);
-      const Frame f = principal_frame(pts, idx);
-      std::vector<Eigen::Vector2d> flat;
-      flat.emplace_back(Eigen::Vector2d::Zero());
-      const Vec3 p = pts[static_cast<std::size_t>(i)];
-      for (const Neighbor& q : nn)
-        if (q.index != static_cast<Index>(i)) {
-          const Vec3 d = pts[q.index] - p;
-          flat.emplace_back(d.dot(f.axes.col(0)), d.dot(f.axes.col(1)));
+    const Vec3 p = pts[static_cast<std::size_t>(i)];
+    std::size_t copies = 0;
+    std::vector<Index> idx;  // distinct positions around p (p's own copies excluded)
+    for (std::size_t ask = 2 * k + 2;; ask *= 2) {
+      tree.knn(p, ask, nn);
+      copies = 0;
+      idx.clear();
+      for (const Neighbor& q : nn) {
+        if (q.dist2 <= same * same) {
+          ++copies;
+          continue;
         }
+        const Vec3& x = pts[q.index];
+        if (std::none_of(idx.begin(), idx.end(), [&](Index j) { return (pts[j] - x).squaredNorm() <= same * same; }))
+          idx.push_back(q.index);
+        if (idx.size() == k) break;
+      }
+      if (idx.size() == k || nn.size() < ask) break;
+    }
+    if (idx.empty()) {  // every point coincides: any common value gives the same spectrum
+      area(i) = 1.0;
+      continue;
+    }
+    const double rk2 = (pts[idx.back()] - p).squaredNorm();
+    double a = kPi * rk2 / static_cast<double>(idx.size() + 1);
+    if (params_.area == "delaunay" && idx.size() >= 3) {
+      std::vector<Index> around(idx);
+      around.push_back(static_cast<Index>(i));
+      const Frame f = principal_frame(pts, around);
+      std::vector<Eigen::Vector2d> flat{Eigen::Vector2d::Zero()};
+      for (const Index j : idx) {
+        const Vec3 d = pts[j] - p;
+        flat.emplace_back(d.dot(f.axes.col(0)), d.dot(f.axes.col(1)));
+      }
       // A star far larger than the neighbours' disc means Bowyer–Watson was fooled by co-circular points.
       const double star = delaunay_star_area(flat) / 3.0;
       if (star > 0.0 && star < 2.0 * a) a = star;
     }
-    area(i) = a > 0.0 ? a : 1e-300;
+    area(i) = a / static_cast<double>(std::max<std::size_t>(copies, 1));
   }
   // W_pq = a_p a_q exp(−‖p − q‖²/4t) / (4πt²), symmetric by construction.
   std::vector<Eigen::Triplet<double>> triplets;
