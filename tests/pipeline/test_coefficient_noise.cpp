@@ -1,3 +1,5 @@
+#include "pcsd/core/random.hpp"
+#include "pcsd/laplacian/belkin.hpp"
 #include "pcsd/laplacian/knn_graph.hpp"
 #include "pcsd/pipeline/coefficient_noise.hpp"
 #include "support/shapes.hpp"
@@ -39,4 +41,28 @@ TEST_CASE("coefficient noise: σ for distinct points, more where members repeat 
   const Eigen::Matrix3Xd mixed = coefficient_noise(basis_of(2), src2, mem2, {I, turned.R}, I, sigma);
   CHECK(mixed(0, 0) < two(0, 0) - 1e-3);
   CHECK(mixed(2, 0) == Approx(sigma * std::sqrt(2.0)).epsilon(1e-9));  // rotation about z leaves z alone
+}
+
+TEST_CASE("coefficient noise matches the empirical spread of white noise's coefficients in a mass basis", "[pipeline]") {
+  const Points p = test::noisy(test::plane(150, 1.0, 3), 0.002, 4);
+  Eigen::Matrix3Xd pts(3, 150);
+  for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
+  SpectralSettings s;
+  s.eigenvectors = 12;
+  const SpectralBasis basis = spectral_basis(BelkinLaplacian(BelkinLaplacian::Params{}).build(pts), s);
+  REQUIRE(basis.mass.size() == 150);
+  std::vector<Index> src(150);
+  for (Index i = 0; i < 150; ++i) src[i] = i;
+  const double sigma = 0.5;
+  const Eigen::Matrix3Xd predicted = coefficient_noise(basis, src, std::vector<std::size_t>(150, 0), {Mat3::Identity()},
+                                                       Mat3::Identity(), sigma);
+  Rng rng(9);
+  Eigen::VectorXd sum2 = Eigen::VectorXd::Zero(12);
+  const int draws = 4000;
+  for (int t = 0; t < draws; ++t) {
+    Eigen::VectorXd e(150);
+    for (int i = 0; i < 150; ++i) e(i) = sigma * rng.normal();
+    sum2 += basis.coefficients(e).cwiseAbs2();
+  }
+  for (int k = 0; k < 12; ++k) CHECK(std::sqrt(sum2(k) / draws) == Approx(predicted(2, k)).epsilon(0.05));
 }

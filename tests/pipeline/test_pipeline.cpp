@@ -69,3 +69,13 @@ TEST_CASE("degenerate clouds come back finite", "[pipeline]") {
     for (const auto& x : out) REQUIRE(x.allFinite());
   }
 }
+
+TEST_CASE("boundary seeds are found on an open square and hardly ever on a closed sphere", "[pipeline]") {
+  RunSummary open, closed;
+  denoise(small_config({"noise.sigma=0.01", "pipeline.phases=1"}), Cloud{test::noisy(test::plane(2000, 1.0, 21), 0.01, 22), {}}, 2, &open);
+  denoise(small_config({"noise.sigma=0.02", "pipeline.phases=1"}), Cloud{test::noisy(test::sphere(2000, 1.0, 23), 0.02, 24), {}}, 2, &closed);
+  const auto count = [](const RunSummary& s, const char* k) { return std::get<long long>(*s.find(k)); };
+  // On the square, the seeds within about r0/3 of the rim: a few per cent of them.
+  CHECK(count(open, "phase1.boundary_groups") > 0.05 * count(open, "phase1.groups"));
+  CHECK(count(closed, "phase1.boundary_groups") < 0.02 * count(closed, "phase1.groups"));
+}
