@@ -4,7 +4,9 @@
 #    unevenly sampled models without estimates;
 #  - K = 30 eigenvectors instead of 100: the threshold does the work, and fewer high-frequency vectors
 #    keep less noise (fandisk σ = 0.01: 1.83e-5 against 2.05e-5 with K = 100);
-#  - groups capped at the 16 best members, candidates from the W = 200 nearest patches;
+#  - groups capped at the 16 best members, candidates from the W = 200 nearest patches, of which only the 32
+#    with the closest rotation-invariant shape descriptor are aligned by ICP (2.5-3x faster, and as accurate
+#    or better on fandisk, bunny and mech-holes-shark);
 #  - ICP also tries PCA-frame initial alignments (the paper aligns means only).
 method: pcsd
 noise:
@@ -22,6 +24,7 @@ similarity:
   type: quadratic_distance
   init: pca
   window: 200
+  preselect: 32
   mu: 1.0                # × σ
   max_group: 16
 laplacian:

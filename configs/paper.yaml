@@ -16,6 +16,7 @@ similarity:
   type: quadratic_distance   # eq. (1) with the quadratic distance approximant [PH03, MGPG04]
   init: mean             # "initialized by aligning the means of the two patches"
   window: 1000           # patches around the nearest 1000 vertices
+  preselect: 0           # every candidate is aligned
   mu: 1.0                # μ of eq. (2) (unstated), × σ
   max_group: 1000        # every candidate under μ joins the group (no cap in the paper)
 laplacian:

@@ -6,5 +6,6 @@ similarity:
   loss_scale: 2.0
   init: pca
   window: 200
+  preselect: 32
   mu: 1.0
   max_group: 16

@@ -1,5 +1,6 @@
 #include "pcsd/pipeline/collaborative.hpp"
 #include "pcsd/pipeline/coefficient_noise.hpp"
+#include "pcsd/pipeline/patch_descriptor.hpp"
 
 #include "pcsd/aggregation/weighted_mean.hpp"
 #include "pcsd/core/geometry.hpp"
@@ -78,6 +79,7 @@ class Phase {
   std::unique_ptr<Shrinkage> shrinkage_;
   std::unique_ptr<Aggregation> aggregation_;
   std::unique_ptr<SupportEstimator> support_;
+  std::vector<PatchDescriptor> descriptors_;  ///< per guide point, when pre-selection is on
   bool on_boundary(const std::vector<Index>& patch, Index seed) const;
 };
 
@@ -107,6 +109,10 @@ Points Phase::run() {
   {
     StageTimer timer(summary, key("surface"));
     model_ = matcher_->prepare_cloud(guide, tree_, data_.sigma, ctx_.threads);
+  }
+  if (group.preselect > 0 && group.max_group > 1) {
+    StageTimer timer(summary, key("descriptors"));
+    descriptors_ = patch_descriptors(guide, tree_, r0_, ctx_.threads);
   }
   const auto sampler = st_.sampling.make();
 
@@ -205,6 +211,16 @@ GroupResult Phase::process(Index seed) const {
     const auto reference = matcher_->prepare(*model_, group[0].points);
     std::vector<Neighbor> window;
     tree_.knn(guide[seed], static_cast<std::size_t>(settings.window), window);
+    if (settings.preselect > 0 && window.size() > static_cast<std::size_t>(settings.preselect)) {
+      // Keep the candidates whose descriptor is nearest the reference's (ties: nearer, lower index).
+      std::vector<std::pair<double, std::size_t>> order(window.size());
+      for (std::size_t k = 0; k < window.size(); ++k)
+        order[k] = {descriptor_distance2(descriptors_[seed], descriptors_[window[k].index]), k};
+      std::partial_sort(order.begin(), order.begin() + settings.preselect, order.end());
+      std::vector<Neighbor> kept;
+      for (int k = 0; k < settings.preselect; ++k) kept.push_back(window[order[static_cast<std::size_t>(k)].second]);
+      window.swap(kept);
+    }
     std::vector<Member> accepted;
     for (const Neighbor& w : window) {
       if (w.index == seed) continue;

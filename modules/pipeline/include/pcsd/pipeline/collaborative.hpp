@@ -53,10 +53,15 @@ struct GroupSettings {
   double mu = 1.0;
   std::string mu_units = "sigma";
   int max_group = 16;
+  int preselect = 0;
   template <class V>
   void visit(V& v) {
     using namespace config;
     v("window", window, "W: candidates are the patches centred at the W nearest points of the seed", at_least(1));
+    v("preselect", preselect,
+      "if > 0, only this many window candidates — those whose rotation-invariant patch descriptor (curvatures, "
+      "PCA shape, fit residual) is closest to the reference's — are aligned by ICP",
+      at_least(0));
     v("mu", mu, "μ of eq. (2): members have patch distance < μ", positive());
     v("mu_units", mu_units, "`sigma`: μ × the noise σ; `absolute`: model units", one_of({"sigma", "absolute"}));
     v("max_group", max_group, "group size cap, best first (1 = no collaboration)", at_least(1));
