@@ -15,6 +15,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PCSD_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(PCSD_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
 option(PCSD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PCSD_WITH_PCL "Build the PCL baselines (pcl_mls; needs libpcl-dev)" OFF)
+option(PCSD_WITH_CGAL "Build the CGAL baselines (cgal_jet, cgal_bilateral, cgal_wlop; needs libcgal-dev)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)

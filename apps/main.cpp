@@ -4,6 +4,7 @@
 #include "pcsd/core/parallel.hpp"
 #include "pcsd/metrics/evaluate.hpp"
 #include "pcsd/metrics/noise.hpp"
+#include "pcsd/pipeline/catalog.hpp"
 #include "pcsd/pipeline/run_config.hpp"
 
 #include <CLI/CLI.hpp>
@@ -24,7 +25,7 @@ constexpr int kExitInput = 3;
 constexpr int kExitInternal = 1;
 
 struct Options {
-  std::string input, output, config_file, reference;
+  std::string input, output, config_file, reference, method;
   std::vector<std::string> sets;
   int threads = default_thread_count();
   std::uint64_t seed = 0;
@@ -42,6 +43,7 @@ void add_config_options(CLI::App* cmd, Options& o) {
 
 std::vector<std::string> assignments(const Options& o) {
   std::vector<std::string> all = o.sets;
+  if (!o.method.empty()) all.insert(all.begin(), "method=" + o.method);
   if (o.seed_given) all.push_back("seed=" + std::to_string(o.seed));
   return all;
 }
@@ -107,6 +109,21 @@ int run_config_show(const Options& o) {
   return 0;
 }
 
+int run_methods() {
+  std::string stage;
+  for (const CatalogEntry& e : catalog()) {
+    if (e.stage != stage) {
+      stage = e.stage;
+      fmt::print("{}\n", stage == "denoiser" ? "denoisers (method: NAME, or pilot: {type: NAME}; baselines' keys in their NAME: section)"
+                                            : "\n" + stage + " (" + stage + ": {type: NAME, …})");
+    }
+    fmt::print("  {:<22} {}\n", e.name, e.summary);
+    for (const auto& p : e.params)
+      fmt::print("      {:<30} {:<12} {}{}\n", p.key, p.value, p.doc, p.constraint.empty() ? "" : " [" + p.constraint + "]");
+  }
+  return 0;
+}
+
 int error(int code, const std::string& message) {
   std::string line = message;
   for (char& c : line)
@@ -127,6 +144,7 @@ int main(int argc, char** argv) {
   denoise->add_option("input", o.input, "input cloud (.ply, .xyz, .pwn, .off)")->required();
   denoise->add_option("-o,--output", o.output, "output cloud (.ply, .xyz, .off)")->required();
   add_config_options(denoise, o);
+  denoise->add_option("--method", o.method, "the registered denoiser to run (sets the config key `method`; see pcsd methods)");
   denoise->add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   denoise->add_option("--seed", o.seed, "seed of every random choice (sets the config key `seed`)")
       ->each([&](const std::string&) { o.seed_given = true; });
@@ -149,6 +167,8 @@ int main(int argc, char** argv) {
   eval->add_flag("--json", o.json, "print JSON");
   eval->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 4096));
 
+  auto* methods = app.add_subcommand("methods", "list every registered denoiser and stage implementation with its parameters");
+
   auto* config_cmd = app.add_subcommand("config", "configuration tools");
   config_cmd->require_subcommand(1);
   auto* show = config_cmd->add_subcommand("show", "print the resolved configuration (defaults filled in)");
@@ -166,6 +186,7 @@ int main(int argc, char** argv) {
     if (noise->parsed()) return run_noise(o);
     if (eval->parsed()) return run_eval(o);
     if (show->parsed()) return run_config_show(o);
+    if (methods->parsed()) return run_methods();
     return error(kExitUsage, "no command given (see pcsd --help)");
   } catch (const ConfigError& e) {
     return error(kExitUsage, e.what());

@@ -383,7 +383,10 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
     RunSummary pilot_summary;  // the pilot's own figures, kept apart from this run's
     RunContext pilot_ctx = ctx;
     pilot_ctx.summary = ctx.summary ? &pilot_summary : nullptr;
-    pilot = params_.pilot.make()->denoise(noisy, pilot_ctx);
+    const auto denoiser = params_.pilot.make();
+    if (!denoiser->keeps_points())
+      throw ConfigError("pilot.type: '" + params_.pilot.type + "' drops or resamples points and cannot be a pilot");
+    pilot = denoiser->denoise(noisy, pilot_ctx);
     if (ctx.summary) ctx.summary->merge(pilot_summary, "pilot.");
   }
   const PhaseData one{pilot, noisy.points, nullptr, ctx.sigma, spacing};

@@ -76,12 +76,14 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
     if (summary) summary->set("sigma", fmt::format("{:.6g} (given)", ctx.sigma));
   }
   Points out;
+  const auto denoiser = config.make_denoiser();
   {
     StageTimer timer(summary, "total");
-    out = config.make_denoiser()->denoise(cloud, ctx);
+    out = denoiser->denoise(cloud, ctx);
   }
-  PCSD_CHECK(out.size() == cloud.size(), "a denoiser must return one point per input point");
+  PCSD_CHECK(!denoiser->keeps_points() || out.size() == cloud.size(), "a denoiser must return one point per input point");
   for (const Vec3& p : out) PCSD_CHECK(p.allFinite(), "a denoiser returned a non-finite point");
+  if (summary) summary->set("points_out", static_cast<long long>(out.size()));
   return out;
 }
 

@@ -20,8 +20,10 @@ class Denoiser {
  public:
   static constexpr const char* stage_name = "denoiser";
   virtual ~Denoiser() = default;
-  /// Returns exactly one finite point per input point, in input order.
+  /// Returns finite points: exactly one per input point, in input order, when keeps_points().
   virtual Points denoise(const Cloud& noisy, const RunContext& context) const = 0;
+  /// False for methods that drop or resample points (their output cannot serve as a pilot).
+  virtual bool keeps_points() const { return true; }
 };
 
 }  // namespace pcsd
