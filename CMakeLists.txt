@@ -52,6 +52,7 @@ add_subdirectory(modules/aggregation)
 add_subdirectory(modules/support)
 add_subdirectory(modules/baselines)
 add_subdirectory(modules/pipeline)
+add_subdirectory(experiments)
 add_subdirectory(apps)
 
 if(PCSD_BUILD_TESTS AND BUILD_TESTING)

@@ -2,6 +2,7 @@
 // 1 internal error. Every error is one line on stderr; an output file is complete or not written.
 #include "pcsd/core/io.hpp"
 #include "pcsd/core/parallel.hpp"
+#include "pcsd/experiments/experiment.hpp"
 #include "pcsd/metrics/evaluate.hpp"
 #include "pcsd/metrics/noise.hpp"
 #include "pcsd/pipeline/catalog.hpp"
@@ -30,7 +31,7 @@ struct Options {
   int threads = default_thread_count();
   std::uint64_t seed = 0;
   bool seed_given = false;
-  bool quiet = false, json = false, align = false, relative = false;
+  bool quiet = false, json = false, align = false, relative = false, plan = false;
   double sigma = 0.0;
 };
 
@@ -109,6 +110,16 @@ int run_config_show(const Options& o) {
   return 0;
 }
 
+int run_experiment(const Options& o) {
+  experiments::ExperimentOptions options;
+  options.output = o.output;
+  options.threads = o.threads;
+  options.quiet = o.quiet;
+  options.plan_only = o.plan;
+  experiments::run_experiment(o.input, options);
+  return 0;
+}
+
 int run_methods() {
   std::string stage;
   for (const CatalogEntry& e : catalog()) {
@@ -167,6 +178,13 @@ int main(int argc, char** argv) {
   eval->add_flag("--json", o.json, "print JSON");
   eval->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 4096));
 
+  auto* experiment = app.add_subcommand("experiment", "run (or resume) a YAML experiment: tables, CSV, figures");
+  experiment->add_option("spec", o.input, "experiment file (configs/experiments/*.yaml)")->required();
+  experiment->add_option("-o,--output", o.output, "output folder (created; an existing one is resumed)")->required();
+  experiment->add_option("--threads", o.threads, "worker threads per run")->check(CLI::Range(1, 4096));
+  experiment->add_flag("--quiet", o.quiet, "no progress");
+  experiment->add_flag("--plan", o.plan, "validate the experiment and print how many runs it has; run nothing");
+
   auto* methods = app.add_subcommand("methods", "list every registered denoiser and stage implementation with its parameters");
 
   auto* config_cmd = app.add_subcommand("config", "configuration tools");
@@ -187,6 +205,7 @@ int main(int argc, char** argv) {
     if (eval->parsed()) return run_eval(o);
     if (show->parsed()) return run_config_show(o);
     if (methods->parsed()) return run_methods();
+    if (experiment->parsed()) return run_experiment(o);
     return error(kExitUsage, "no command given (see pcsd --help)");
   } catch (const ConfigError& e) {
     return error(kExitUsage, e.what());

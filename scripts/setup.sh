@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # Set-up from nothing, idempotent: installs the missing Debian packages, fetches and verifies the
 # sample data, configures and builds into build/. Safe to run again; it only does what is missing.
+#   scripts/setup.sh                    the core (what `pcsd denoise` needs)
+#   scripts/setup.sh --with-baselines   also PCL, CGAL (optional baselines) and matplotlib (figures)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+baselines=0
+[ "${1:-}" = "--with-baselines" ] && baselines=1
+
 packages=(cmake ninja-build g++ ccache libeigen3-dev libspectra-dev libnanoflann-dev libceres-dev
           libyaml-cpp-dev libfmt-dev catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev)
+((baselines)) && packages+=(libpcl-dev libcgal-dev libtbb-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -20,9 +26,11 @@ fi
 
 scripts/fetch-data.sh
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -G Ninja "${launcher[@]}" >/dev/null
+options=()
+command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+((baselines)) && options+=(-DPCSD_WITH_PCL=ON -DPCSD_WITH_CGAL=ON)
+# Configure when there is no build yet, or when the baselines are asked for and the build lacks them.
+if [ ! -f build/CMakeCache.txt ] || { ((baselines)) && ! grep -q '^PCSD_WITH_CGAL:BOOL=ON' build/CMakeCache.txt; }; then
+  cmake -S . -B build -G Ninja "${options[@]}" >/dev/null
 fi
 cmake --build build

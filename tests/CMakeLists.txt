@@ -9,9 +9,9 @@ add_executable(pcsd_tests
   aggregation/test_aggregation.cpp
   pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp
   pipeline/test_coefficient_noise.cpp pipeline/test_plugin.cpp
-  contracts/test_contracts.cpp support_tests/test_support.cpp)
+  contracts/test_contracts.cpp support_tests/test_support.cpp experiments/test_experiment.cpp)
 target_include_directories(pcsd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pcsd_tests PRIVATE pcsd::pipeline pcsd::metrics Catch2::Catch2)
+target_link_libraries(pcsd_tests PRIVATE pcsd::pipeline pcsd::metrics pcsd::experiments Catch2::Catch2)
 target_compile_definitions(pcsd_tests PRIVATE PCSD_DATA_DIR="${PROJECT_SOURCE_DIR}/data" PCSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pcsd_set_warnings(pcsd_tests)
 set_target_properties(pcsd_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,7 @@
 // Contracts every registered implementation must meet. They loop over the registries, so an
 // implementation is tested by registering it — including the test plug-in of support/plugins.hpp.
 #include "pcsd/aggregation/aggregation.hpp"
+#include "pcsd/core/denoiser.hpp"
 #include "pcsd/core/random.hpp"
 #include "pcsd/laplacian/spectral_basis.hpp"
 #include "pcsd/pipeline/builtins.hpp"
@@ -236,5 +237,28 @@ TEST_CASE("contract: every aggregation weight is non-negative", "[contract][aggr
       REQUIRE(std::isfinite(w));
       REQUIRE(w >= 0.0);
     }
+  }
+}
+
+TEST_CASE("contract: every denoiser returns finite points and, at its defaults, lowers the error of a noisy sphere", "[contract][denoiser]") {
+  setup();
+  const Points clean = test::sphere(2000, 1.0, 12);
+  const Points noisy = test::noisy(clean, 0.01, 13);
+  const auto error = [](const Points& p) {
+    double e = 0;
+    for (const Vec3& x : p) e += std::pow(x.norm() - 1.0, 2);
+    return e / static_cast<double>(p.size());
+  };
+  for (const std::string& name : registry<Denoiser>().names()) {
+    INFO(name);
+    const auto d = registry<Denoiser>().create(name, kDefaults);
+    RunContext ctx;
+    ctx.threads = 2;
+    ctx.sigma = 0.01;
+    const Points out = d->denoise(Cloud{noisy, {}}, ctx);
+    if (d->keeps_points()) CHECK(out.size() == noisy.size());
+    REQUIRE(out.size() > noisy.size() / 2);
+    for (const Vec3& p : out) REQUIRE(p.allFinite());
+    CHECK(error(out) < error(noisy));  // untuned defaults: better than the input, not more
   }
 }

@@ -60,7 +60,7 @@ class CgalJetDenoiser : public Denoiser {
 class CgalBilateralDenoiser : public Denoiser {
  public:
   struct Params {
-    int k = 60;
+    int k = 30;
     double sharpness_angle = 15.0;
     int iterations = 1;
     int normal_k = 18;

@@ -274,12 +274,24 @@ struct Codec<std::vector<T>> {
     return n;
   }
 };
-/// A nested section (a struct with visit()).
+/// A nested section (a struct with visit()); also list elements.
 template <class T>
 struct Codec<T, std::enable_if_t<is_visitable<T>::value>> {
   static constexpr bool always_read = true;
-  static void read(const Section& s, const char* key, const YAML::Node&, T& v) { v = parse<T>(s.child(key)); }
+  static void read(const Section& s, const char* key, const YAML::Node& n, T& v) {
+    v = parse<T>(Section{n, s.key_path(key), s.source});
+  }
   static YAML::Node write(const T& v) { return to_yaml(v); }
+};
+
+/// Free-form YAML (e.g. a map of key paths to values), checked by whoever uses it.
+struct Raw {
+  YAML::Node node;
+};
+template <>
+struct Codec<Raw> {
+  static void read(const Section&, const char*, const YAML::Node& n, Raw& v) { v.node = n; }
+  static YAML::Node write(const Raw& v) { return v.node.IsDefined() ? v.node : YAML::Node(YAML::NodeType::Null); }
 };
 
 // ---- loading --------------------------------------------------------------------------------------------

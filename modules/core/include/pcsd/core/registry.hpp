@@ -163,8 +163,8 @@ class KeyLister {
 template <class I>
 struct Codec<StageSpec<I>> {
   static constexpr bool always_read = true;
-  static void read(const Section& s, const char* key, const YAML::Node&, StageSpec<I>& v) {
-    v = registry<I>().resolve(s.child(key), v.type);
+  static void read(const Section& s, const char* key, const YAML::Node& n, StageSpec<I>& v) {
+    v = registry<I>().resolve(Section{n, s.key_path(key), s.source}, v.type);
   }
   static YAML::Node write(const StageSpec<I>& v) {
     YAML::Node n(YAML::NodeType::Map);
@@ -177,8 +177,8 @@ struct Codec<StageSpec<I>> {
 template <class Common, class I>
 struct Codec<StageWith<Common, I>> {
   static constexpr bool always_read = true;
-  static void read(const Section& s, const char* key, const YAML::Node&, StageWith<Common, I>& v) {
-    const Section section = s.child(key);
+  static void read(const Section& s, const char* key, const YAML::Node& n, StageWith<Common, I>& v) {
+    const Section section{n, s.key_path(key), s.source};
     KeyLister common_keys;
     Common defaults;
     defaults.visit(common_keys);

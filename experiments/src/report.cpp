@@ -1,0 +1,233 @@
+#include "experiment_internal.hpp"
+
+#include "pcsd/core/io.hpp"
+#include "pcsd/metrics/mesh_distance.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <numeric>
+
+namespace pcsd::experiments {
+namespace fs = std::filesystem;
+namespace {
+
+/// Mean and spread over seeds of one (model, kind, level, method, variant, params).
+struct Stats {
+  std::string model, kind, method, variant, params;
+  double level = 0, sigma = 0;
+  std::size_t seeds = 0;
+  double mse = 0, mse_std = 0, medsq = 0, mean_distance = 0, chamfer = 0, hausdorff = 0, points_out = 0, seconds = 0;
+  std::size_t points_in = 0;
+  bool measured = false;
+};
+
+std::vector<Stats> aggregate(const std::vector<Row>& rows) {
+  std::map<std::string, std::vector<const Row*>> groups;
+  std::vector<std::string> order;
+  for (const Row& r : rows) {
+    const std::string key = Row::key_of(r.model, r.kind, r.level, 0, r.method, r.variant, r.params);
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  std::vector<Stats> out;
+  for (const std::string& key : order) {
+    const auto& g = groups[key];
+    Stats s;
+    const Row& f = *g.front();
+    s.model = f.model, s.kind = f.kind, s.method = f.method, s.variant = f.variant, s.params = f.params;
+    s.level = f.level, s.sigma = f.sigma, s.points_in = f.points_in, s.seeds = g.size();
+    s.measured = f.errors.points > 0;
+    for (const Row* r : g) {
+      s.mse += r->errors.mse, s.medsq += r->errors.medsq, s.mean_distance += r->errors.mean_distance;
+      s.chamfer += r->errors.chamfer, s.hausdorff += r->errors.hausdorff;
+      s.points_out += static_cast<double>(r->points_out), s.seconds += r->seconds;
+    }
+    const double n = static_cast<double>(g.size());
+    s.mse /= n, s.medsq /= n, s.mean_distance /= n, s.chamfer /= n, s.hausdorff /= n, s.points_out /= n, s.seconds /= n;
+    for (const Row* r : g) s.mse_std += (r->errors.mse - s.mse) * (r->errors.mse - s.mse);
+    s.mse_std = g.size() > 1 ? std::sqrt(s.mse_std / (n - 1)) : 0.0;
+    out.push_back(s);
+  }
+  return out;
+}
+
+/// The tuned row of a method at one case: the grid point with the lowest mean MSE, or its default.
+const Stats* tuned(const std::vector<Stats>& all, const std::string& model, const std::string& kind, double level,
+                   const std::string& method) {
+  const Stats* best = nullptr;
+  const Stats* fallback = nullptr;
+  for (const Stats& s : all) {
+    if (s.model != model || s.kind != kind || s.level != level || s.method != method) continue;
+    if (s.variant == "default") fallback = &s;
+    if (s.variant == "grid" && (!best || s.mse < best->mse)) best = &s;
+  }
+  return best ? best : fallback;
+}
+const Stats* find(const std::vector<Stats>& all, const std::string& model, const std::string& kind, double level,
+                  const std::string& method, const std::string& variant) {
+  for (const Stats& s : all)
+    if (s.model == model && s.kind == kind && s.level == level && s.method == method && s.variant == variant) return &s;
+  return nullptr;
+}
+
+std::string sci(double v) { return fmt::format("{:.3e}", v); }
+
+std::string cell(const Stats* s) {
+  if (!s || !s->measured) return "– | –";
+  return sci(s->mse) + (s->seeds > 1 ? fmt::format(" ±{:.0f}%", 100.0 * s->mse_std / std::max(s->mse, 1e-300)) : "") +
+         " | " + sci(s->medsq);
+}
+
+std::string file_part(std::string s) {
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
+  return s;
+}
+
+/// The configuration that produced a stats row.
+const Configuration* configuration_of(const Plan& plan, const Stats& s) {
+  for (const Configuration& c : plan.configurations)
+    if (c.method == s.method && c.variant == s.variant && c.params == s.params) return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, const std::vector<Row>& rows,
+                   const fs::path& dir, const ExperimentOptions& options) {
+  const ExperimentSpec& spec = plan.spec;
+  const std::vector<Stats> all = aggregate(rows);
+  std::vector<std::string> methods;
+  for (const MethodSpec& m : spec.methods) methods.push_back(m.name);
+
+  // summary.csv: one line per (case, configuration), plus which rows are the tuned ones.
+  std::string csv = "model,kind,level,sigma,method,variant,params,tuned,seeds,mse,mse_std,medsq,mean_distance,chamfer,hausdorff,"
+                    "points_in,points_out,seconds\n";
+  for (const Stats& s : all) {
+    const Stats* t = s.variant == "ablation" || s.method == "noisy" ? nullptr : tuned(all, s.model, s.kind, s.level, s.method);
+    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.model, s.kind, s.level, s.sigma, s.method,
+                       s.variant, s.params, t == &s ? 1 : 0, s.seeds, s.measured ? sci(s.mse) : "", s.measured ? sci(s.mse_std) : "",
+                       s.measured ? sci(s.medsq) : "", s.measured ? sci(s.mean_distance) : "", s.measured ? sci(s.chamfer) : "",
+                       s.measured ? sci(s.hausdorff) : "", s.points_in, s.points_out, s.seconds);
+  }
+  io::write_text((dir / "summary.csv").string(), csv);
+
+  // Renderings: each method's tuned output (and the noisy input) at the first seed, with per-point errors.
+  if (spec.render) {
+    fs::create_directories(dir / "outputs");
+    for (const LoadedModel& model : models)
+      for (const std::string& kind : model.has_mesh ? spec.noise.kinds : std::vector<std::string>{"none"})
+        for (double level : model.has_mesh ? spec.noise.levels : std::vector<double>{0.0}) {
+          const Points noisy = noisy_cloud(plan, model, kind, level, spec.seeds.front(), (dir / "cache").string());
+          std::vector<std::pair<std::string, const Configuration*>> what{{"noisy", nullptr}};
+          for (const std::string& m : methods) {
+            const Stats* t = tuned(all, model.spec.name, kind, level, m);
+            if (t) what.emplace_back(m, configuration_of(plan, *t));
+          }
+          for (const auto& [label, cfg] : what) {
+            const std::string file =
+                (dir / "outputs" / fmt::format("{}__{}__{}__{}.txt", file_part(model.spec.name), kind, level, file_part(label))).string();
+            if (fs::exists(file)) continue;
+            Points out = noisy;
+            if (cfg) run_one(*cfg, model, noisy, options.threads, &out);
+            std::string text;
+            std::unique_ptr<MeshDistance> surface;
+            if (model.has_mesh) surface = std::make_unique<MeshDistance>(model.mesh);
+            for (const Vec3& p : out)
+              text += fmt::format("{} {} {} {}\n", p.x(), p.y(), p.z(), surface ? std::sqrt(surface->closest(p).dist2) : 0.0);
+            io::write_text(file, text);
+          }
+        }
+  }
+
+  // results.md
+  std::string md = fmt::format("# {}\n\n{}\n\nGenerated by `pcsd experiment {}`; means over {} noise seed(s) ({}); MSE is "
+                               "eq. (11) (mean squared point-to-surface distance), MedSq its median. ±: std over seeds.\n\n",
+                               spec.name, spec.description, plan.spec_file, spec.seeds.size(),
+                               fmt::join(spec.seeds, ", "));
+  for (const LoadedModel& model : models) {
+    if (!model.has_mesh) continue;
+    for (const std::string& kind : spec.noise.kinds) {
+      md += fmt::format("## {} — {} noise (levels: {})\n\n", model.spec.name, kind,
+                        spec.noise.units == "relative" ? "× the largest bounding-box side" : "absolute σ");
+      std::string head = "| method |", rule = "|---|";
+      for (double level : spec.noise.levels) head += fmt::format(" σ={} MSE | MedSq |", level), rule += "---|---|";
+      md += head + " points out | s/run |\n" + rule + "---|---|\n";
+      auto line = [&](const std::string& label, auto get) {
+        std::string l = "| " + label + " |";
+        double points = 0, seconds = 0;
+        int n = 0;
+        for (double level : spec.noise.levels) {
+          const Stats* s = get(level);
+          l += " " + cell(s) + " |";
+          if (s) points += s->points_out, seconds += s->seconds, ++n;
+        }
+        l += n ? fmt::format(" {:.0f} | {:.1f} |", points / n, seconds / n) : " – | – |";
+        return l + "\n";
+      };
+      md += line("noisy input", [&](double level) { return find(all, model.spec.name, kind, level, "noisy", "input"); });
+      for (const std::string& m : methods)
+        md += line(m + " (tuned)", [&](double level) { return tuned(all, model.spec.name, kind, level, m); });
+      for (const PublishedRow& p : spec.published) {
+        std::string l = "| " + p.name + " (published) |";
+        for (double level : spec.noise.levels) {
+          YAML::Node v;
+          for (const auto& kv : p.values.node)
+            if (std::abs(kv.first.as<double>() - level) < 1e-12) v = kv.second;
+          l += v.IsSequence() && v.size() == 2 ? " " + sci(v[0].as<double>()) + " | " + sci(v[1].as<double>()) + " |" : " – | – |";
+        }
+        md += l + " | |\n";
+      }
+      md += "\nDefaults (no tuning):\n\n" + head + " points out | s/run |\n" + rule + "---|---|\n";
+      for (const std::string& m : methods)
+        md += line(m + " (default)", [&](double level) { return find(all, model.spec.name, kind, level, m, "default"); });
+      // The grid and what it chose.
+      std::string grids;
+      for (const MethodSpec& m : spec.methods) {
+        if (!m.grid.node.IsDefined() || m.grid.node.IsNull()) continue;
+        YAML::Emitter e;
+        e << YAML::Flow << m.grid.node;
+        grids += fmt::format("- **{}**: grid `{}`; chosen:", m.name, e.c_str());
+        for (double level : spec.noise.levels) {
+          const Stats* t = tuned(all, model.spec.name, kind, level, m.name);
+          grids += fmt::format(" σ={} → `{}`;", level, t ? t->params : "–");
+        }
+        grids += "\n";
+      }
+      if (!grids.empty()) md += "\nGrid search (lowest mean MSE over seeds, per level):\n\n" + grids;
+      if (!spec.ablations.base.empty()) {
+        md += "\nAblations (each row changes one stage of the base):\n\n" + head + " ΔMSE vs base |\n" + rule + "---|\n";
+        std::vector<std::string> swaps{"base"};
+        for (const MethodSpec& s : spec.ablations.swaps) swaps.push_back(s.name);
+        for (const std::string& name : swaps) {
+          std::string l = "| " + name + " |", delta;
+          for (double level : spec.noise.levels) {
+            const Stats* s = find(all, model.spec.name, kind, level, name, "ablation");
+            const Stats* b = find(all, model.spec.name, kind, level, "base", "ablation");
+            l += " " + cell(s) + " |";
+            if (s && b && b->mse > 0) delta += fmt::format(" {:+.0f}%", 100.0 * (s->mse / b->mse - 1.0));
+          }
+          md += l + delta + " |\n";
+        }
+      }
+      md += "\n";
+    }
+  }
+  md += "Figures: `mse_vs_sigma_*.png` (MSE against σ per method, log scale), `ablations_*.png`, `residuals_*.png` "
+        "(points coloured by their distance to the surface, as the paper's Fig. 7), `renderings_*.png` (clouds without "
+        "ground truth). Every run's resolved config is in `configs/`; all rows are in `results.csv`, means in `summary.csv`.\n";
+  io::write_text((dir / "results.md").string(), md);
+
+  // Figures (matplotlib from Debian; a warning, not an error, when it is missing).
+  const char* env = std::getenv("PCSD_PLOTS");
+  const std::string script = env ? env : std::string(PCSD_EXPERIMENTS_DIR) + "/plots.py";
+  const std::string command = "/usr/bin/python3 '" + script + "' '" + dir.string() + "'" + (options.quiet ? " > /dev/null" : "");
+  if (!fs::exists(script) || std::system(command.c_str()) != 0)
+    fmt::print(stderr, "pcsd: warning: figures not made ({}); results.md and the CSV files are complete\n", command);
+}
+
+}  // namespace pcsd::experiments
