@@ -115,12 +115,16 @@ Plan make_plan(const std::string& spec_file) {
   // Configurations: each method's default, its grid, and the ablations.
   auto add = [&](const std::string& method, const std::string& variant, const std::string& params,
                  const std::string& cfg, std::vector<std::string> assignments, const std::string& where) {
-    Configuration c{method, variant, params, resolve_path(cfg, base), std::move(assignments), YAML::Node()};
+    Configuration c{method, variant, params, resolve_path(cfg, base), std::move(assignments), YAML::Node(), -1};
     try {
       c.resolved = RunConfig::load(c.file, c.assignments).to_yaml();
     } catch (const ConfigError& e) {
       throw ConfigError(spec_file + ": " + where + " (" + method + "): " + e.what());
     }
+    // A grid point that is the method's default (or any repeat) runs once; its rows are copied.
+    const std::string text = config::emit(c.resolved);
+    for (std::size_t k = 0; k < plan.configurations.size(); ++k)
+      if (plan.configurations[k].same_as < 0 && config::emit(plan.configurations[k].resolved) == text) c.same_as = static_cast<int>(k);
     plan.configurations.push_back(std::move(c));
   };
   names.clear();
@@ -270,7 +274,13 @@ std::size_t run_experiment(const std::string& spec_file, const ExperimentOptions
     const LoadedModel& model = models[t->model];
     const Points noisy = noisy_cloud(plan, model, t->kind, t->level, t->seed, (dir / "cache").string());
     Row r;
-    if (t->config) {
+    const Configuration* same = t->config && t->config->same_as >= 0 ? &plan.configurations[static_cast<std::size_t>(t->config->same_as)] : nullptr;
+    const Row* earlier = same ? results.find(Row::key_of(model.spec.name, t->kind, t->level, t->seed, same->method, same->variant, same->params))
+                              : nullptr;
+    if (earlier) {
+      r = *earlier;
+      r.method = t->config->method, r.variant = t->config->variant, r.params = t->config->params;
+    } else if (t->config) {
       r = run_one(*t->config, model, noisy, options.threads, nullptr);
     } else {
       r.method = "noisy";

@@ -20,6 +20,7 @@ struct Configuration {
   std::string file;     ///< config file (may be empty)
   std::vector<std::string> assignments;
   YAML::Node resolved;  ///< validated before anything runs
+  int same_as = -1;     ///< index of an earlier configuration with the same resolved config: reuse its rows
 };
 
 struct Plan {
@@ -58,6 +59,8 @@ class ResultsFile {
  public:
   explicit ResultsFile(std::string path);
   bool has(const std::string& key) const { return keys_.count(key) != 0; }
+  /// The row of a key, or null.
+  const Row* find(const std::string& key) const;
   void append(const Row& row);
   const std::vector<Row>& rows() const { return rows_; }
 

@@ -81,6 +81,13 @@ ResultsFile::ResultsFile(std::string path) : path_(std::move(path)) {
   }
 }
 
+const Row* ResultsFile::find(const std::string& key) const {
+  if (!has(key)) return nullptr;
+  for (const Row& r : rows_)
+    if (r.key() == key) return &r;
+  return nullptr;
+}
+
 void ResultsFile::append(const Row& r) {
   const bool measured = r.errors.points > 0;
   const std::string line = fmt::format(
