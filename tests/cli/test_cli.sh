@@ -32,7 +32,7 @@ out="$T/out.ply"
 # Config errors: exit 2.
 printf 'mls:\n  radiuss: 3\n' >"$T/unknown.yaml"
 expect 2 "mls.radiuss ($T/unknown.yaml:2): unknown key" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "$T/unknown.yaml"
-expect 2 "unknown denoiser type 'nope' (registered: mls" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set pilot.type=nope
+expect 2 "unknown denoiser type 'nope' (registered: bilateral," "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set pilot.type=nope
 expect 2 "unknown denoiser type 'nope'" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set method=nope
 printf 'mls: [1, 2\n' >"$T/bad.yaml"
 expect 2 "not valid YAML" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "$T/bad.yaml"
