@@ -28,7 +28,7 @@ methods:
     grid: {cgal_jet.k: [12, 18, 24, 36], cgal_jet.iterations: [1, 2, 3]}
   - name: cgal_bilateral
     set: {method: cgal_bilateral}
-    grid: {cgal_bilateral.k: [30, 60], cgal_bilateral.sharpness_angle: [15, 30, 45], cgal_bilateral.iterations: [1, 3]}
+    grid: {cgal_bilateral.k: [30, 60], cgal_bilateral.sharpness_angle: [15, 30, 45], cgal_bilateral.iterations: [1, 3], cgal_bilateral.normal_k: [18, 30]}
 published:
   - {name: "paper — noisy surface", values: {0.005: [2.58e-5, 1.24e-5], 0.01: [1.01e-4, 4.97e-5], 0.02: [3.86e-4, 1.82e-4]}}
   - {name: "paper — NL means", values: {0.005: [1.42e-5, 4.44e-6], 0.01: [3.87e-5, 1.24e-5], 0.02: [1.08e-4, 3.49e-4]}}

@@ -8,9 +8,11 @@
 #include <CGAL/bilateral_smooth_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 #include <CGAL/wlop_simplify_and_regularize_point_set.h>
 
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -55,19 +57,28 @@ Points CgalJetDenoiser::denoise(const Cloud& noisy, const RunContext&) const {
 
 Points CgalBilateralDenoiser::denoise(const Cloud& noisy, const RunContext&) const {
   if (noisy.size() <= static_cast<std::size_t>(std::max(params_.k, params_.normal_k))) return noisy.points;
-  using PointNormal = std::pair<Point, Vector>;
-  std::vector<PointNormal> pwn;
-  pwn.reserve(noisy.size());
-  for (const Vec3& x : noisy.points) pwn.emplace_back(Point(x.x(), x.y(), x.z()), Vector(0, 0, 0));
-  const auto params = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<PointNormal>())
-                          .normal_map(CGAL::Second_of_pair_property_map<PointNormal>());
-  CGAL::jet_estimate_normals<Concurrency>(pwn, static_cast<unsigned>(params_.normal_k), params);
+  // The index rides along because mst_orient_normals reorders the range, and outputs keep the input's order.
+  using Item = std::tuple<Point, Vector, std::size_t>;
+  std::vector<Item> items;
+  items.reserve(noisy.size());
+  for (std::size_t i = 0; i < noisy.size(); ++i) {
+    const Vec3& x = noisy.points[i];
+    items.emplace_back(Point(x.x(), x.y(), x.z()), Vector(0, 0, 0), i);
+  }
+  const auto params = CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Item>())
+                          .normal_map(CGAL::Nth_of_tuple_property_map<1, Item>());
+  CGAL::jet_estimate_normals<Concurrency>(items, static_cast<unsigned>(params_.normal_k), params);
+  // The sharpness weight exp(-(1 - n_i.n_j)^2 / ...) reads a flipped neighbour as a feature, so unoriented jet
+  // normals make the filter keep noise as "edges"; a consistent orientation is what the method assumes.
+  if (params_.orient) CGAL::mst_orient_normals(items, static_cast<unsigned>(params_.normal_k), params);
   for (int it = 0; it < params_.iterations; ++it)
-    CGAL::bilateral_smooth_point_set<Concurrency>(pwn, static_cast<unsigned>(params_.k),
+    CGAL::bilateral_smooth_point_set<Concurrency>(items, static_cast<unsigned>(params_.k),
                                                   params.sharpness_angle(params_.sharpness_angle));
-  Points out;
-  out.reserve(pwn.size());
-  for (const auto& p : pwn) out.emplace_back(p.first.x(), p.first.y(), p.first.z());
+  Points out(noisy.size());
+  for (const Item& item : items) {
+    const Point& p = std::get<0>(item);
+    out[std::get<2>(item)] = Vec3(p.x(), p.y(), p.z());
+  }
   for (const Vec3& p : out)
     if (!p.allFinite()) return noisy.points;  // CGAL's smoothing can fail on degenerate input
   return out;

@@ -64,6 +64,7 @@ class CgalBilateralDenoiser : public Denoiser {
     double sharpness_angle = 15.0;
     int iterations = 1;
     int normal_k = 18;
+    bool orient = true;
     template <class V>
     void visit(V& v) {
       using namespace config;
@@ -71,6 +72,7 @@ class CgalBilateralDenoiser : public Denoiser {
       v("sharpness_angle", sharpness_angle, "normal deviation (degrees) above which a feature is kept", between(1.0, 90.0));
       v("iterations", iterations, "times the smoothing is applied", between(1, 100));
       v("normal_k", normal_k, "neighbours of the initial jet normal estimate", between(6, 1000));
+      v("orient", orient, "orient the jet normals consistently (CGAL::mst_orient_normals) before smoothing");
     }
   };
   explicit CgalBilateralDenoiser(const Params& p) : params_(p) {}
