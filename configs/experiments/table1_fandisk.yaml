@@ -21,8 +21,8 @@ methods:
     set: {method: nlm}
     grid: {nlm.radius: [2.0, 3.0], nlm.h: [0.5, 1.0, 2.0]}
   - name: pcl_mls
-    set: {method: pcl_mls, pcl_mls.radius_units: absolute}
-    grid: {pcl_mls.radius: [0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.1]}
+    set: {method: pcl_mls}
+    grid: {pcl_mls.radius: [2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0]}   # × the point spacing
   - name: cgal_jet
     set: {method: cgal_jet}
     grid: {cgal_jet.k: [12, 18, 24, 36], cgal_jet.iterations: [1, 2, 3]}
