@@ -22,7 +22,7 @@ methods:
     grid: {nlm.radius: [2.0, 3.0], nlm.h: [0.5, 1.0, 2.0]}
   - name: pcl_mls
     set: {method: pcl_mls}
-    grid: {pcl_mls.radius: [2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0]}   # × the point spacing
+    grid: {pcl_mls.radius: [2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0]}   # × the point spacing
   - name: cgal_jet
     set: {method: cgal_jet}
     grid: {cgal_jet.k: [12, 18, 24, 36], cgal_jet.iterations: [1, 2, 3]}
