@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -22,6 +23,7 @@ struct Stats {
   std::size_t seeds = 0;
   double mse = 0, mse_std = 0, medsq = 0, mean_distance = 0, chamfer = 0, hausdorff = 0, points_out = 0, seconds = 0;
   std::size_t points_in = 0;
+  std::size_t points_out_min = 0;  ///< fewest over seeds: a method that drops points shows it even when rarely
   bool measured = false;
 };
 
@@ -41,7 +43,9 @@ std::vector<Stats> aggregate(const std::vector<Row>& rows) {
     s.model = f.model, s.kind = f.kind, s.method = f.method, s.variant = f.variant, s.params = f.params;
     s.level = f.level, s.sigma = f.sigma, s.points_in = f.points_in, s.seeds = g.size();
     s.measured = f.errors.points > 0;
+    s.points_out_min = f.points_out;
     for (const Row* r : g) {
+      s.points_out_min = std::min(s.points_out_min, r->points_out);
       s.mse += r->errors.mse, s.medsq += r->errors.medsq, s.mean_distance += r->errors.mean_distance;
       s.chamfer += r->errors.chamfer, s.hausdorff += r->errors.hausdorff;
       s.points_out += static_cast<double>(r->points_out), s.seconds += r->seconds;
@@ -156,17 +160,18 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
                         spec.noise.units == "relative" ? "× the largest bounding-box side" : "absolute σ");
       std::string head = "| method |", rule = "|---|";
       for (double level : spec.noise.levels) head += fmt::format(" σ={} MSE | MedSq |", level), rule += "---|---|";
-      md += head + " points out | s/run |\n" + rule + "---|---|\n";
+      md += head + " fewest points out | s/run |\n" + rule + "---|---|\n";
       auto line = [&](const std::string& label, auto get) {
         std::string l = "| " + label + " |";
-        double points = 0, seconds = 0;
+        std::size_t points = std::numeric_limits<std::size_t>::max();
+        double seconds = 0;
         int n = 0;
         for (double level : spec.noise.levels) {
           const Stats* s = get(level);
           l += " " + cell(s) + " |";
-          if (s) points += s->points_out, seconds += s->seconds, ++n;
+          if (s) points = std::min(points, s->points_out_min), seconds += s->seconds, ++n;
         }
-        l += n ? fmt::format(" {:.0f} | {:.1f} |", points / n, seconds / n) : " – | – |";
+        l += n ? fmt::format(" {} | {:.1f} |", points, seconds / n) : " – | – |";
         return l + "\n";
       };
       md += line("noisy input", [&](double level) { return find(all, model.spec.name, kind, level, "noisy", "input"); });
@@ -182,7 +187,7 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
         }
         md += l + " | |\n";
       }
-      md += "\nDefaults (no tuning):\n\n" + head + " points out | s/run |\n" + rule + "---|---|\n";
+      md += "\nDefaults (no tuning):\n\n" + head + " fewest points out | s/run |\n" + rule + "---|---|\n";
       for (const std::string& m : methods)
         md += line(m + " (default)", [&](double level) { return find(all, model.spec.name, kind, level, m, "default"); });
       // The grid and what it chose.
