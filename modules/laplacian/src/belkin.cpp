@@ -149,11 +149,7 @@ LaplacianOperator BelkinLaplacian::build(const Eigen::Matrix3Xd& points) const {
   }
   Eigen::SparseMatrix<double> W(n, n);
   W.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SparseMatrix<double> S = -W;
-  const Eigen::VectorXd degree = W * Eigen::VectorXd::Ones(n);
-  for (Eigen::Index i = 0; i < n; ++i) S.coeffRef(i, i) += degree(i);
-  S.makeCompressed();
-  return {S, area};
+  return {graph_laplacian(W), area};
 }
 
 }  // namespace pcsd

@@ -37,11 +37,7 @@ LaplacianOperator KnnGraphLaplacian::build(const Eigen::Matrix3Xd& points) const
   Eigen::SparseMatrix<double> W(n, n);
   // Duplicates (an edge found from both ends) carry the same weight; keep one, i.e. max.
   W.setFromTriplets(triplets.begin(), triplets.end(), [](double a, double b) { return std::max(a, b); });
-  Eigen::SparseMatrix<double> L = -W;
-  Eigen::VectorXd degree = W * Eigen::VectorXd::Ones(n);
-  for (Eigen::Index i = 0; i < n; ++i) L.coeffRef(i, i) += degree(i);
-  L.makeCompressed();
-  return {L, {}};
+  return {graph_laplacian(W), {}};
 }
 
 }  // namespace pcsd
