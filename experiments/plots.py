@@ -138,7 +138,8 @@ def renderings(folder):
                 setter(min(v), max(v))
             ax.set_box_aspect([max(sp, 1e-9) for sp in spans], zoom=1.25)
         if has_truth:
-            fig.colorbar(sc, ax=fig.axes, shrink=0.6, label="distance to the reference surface")
+            # An axis of its own: `ax=fig.axes` would shrink every panel and leave a blank band beside them.
+            fig.colorbar(sc, cax=fig.add_axes([0.90, 0.2, 0.015, 0.6]), label="distance to the reference surface")
         fig.suptitle(f"{model}, {kind} noise, level {level}" + ("" if has_truth else " (no ground truth)"))
         kind_name = "residuals" if has_truth else "renderings"
         name = os.path.join(folder, f"{kind_name}_{model}_{kind}_{level}.png")
