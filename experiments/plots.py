@@ -25,6 +25,8 @@ def read_summary(folder):
 
 def mse_vs_sigma(folder, rows):
     cases = defaultdict(lambda: defaultdict(list))  # (model, kind) -> label -> [(sigma, mse, std)]
+    # Only an experiment with parameter grids has tuned rows that differ from the defaults.
+    tuned_any = any(r["variant"] not in ("default", "input", "ablation") for r in rows)
     for r in rows:
         if not r["mse"]:
             continue
@@ -50,7 +52,7 @@ def mse_vs_sigma(folder, rows):
         ax.set_yscale("log")
         ax.set_xlabel("noise level σ")
         ax.set_ylabel("MSE (eq. 11), mean over seeds")
-        ax.set_title(f"{model}, {kind} noise: tuned methods")
+        ax.set_title(f"{model}, {kind} noise: " + ("tuned methods" if tuned_any else "default configurations"))
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
         name = os.path.join(folder, f"mse_vs_sigma_{model}_{kind}.png")

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -175,8 +176,14 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
         return l + "\n";
       };
       md += line("noisy input", [&](double level) { return find(all, model.spec.name, kind, level, "noisy", "input"); });
+      // A method without a grid has only its defaults: one row, labelled so, and none in the defaults table.
+      std::vector<std::string> gridded;
+      for (const MethodSpec& m : spec.methods)
+        if (m.grid.node.IsDefined() && !m.grid.node.IsNull()) gridded.push_back(m.name);
+      auto has_grid = [&](const std::string& m) { return std::find(gridded.begin(), gridded.end(), m) != gridded.end(); };
       for (const std::string& m : methods)
-        md += line(m + " (tuned)", [&](double level) { return tuned(all, model.spec.name, kind, level, m); });
+        md += line(m + (has_grid(m) ? " (tuned)" : " (default)"),
+                   [&](double level) { return tuned(all, model.spec.name, kind, level, m); });
       for (const PublishedRow& p : spec.published) {
         std::string l = "| " + p.name + " (published) |";
         for (double level : spec.noise.levels) {
@@ -187,9 +194,11 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
         }
         md += l + " | |\n";
       }
-      md += "\nDefaults (no tuning):\n\n" + head + " fewest points out | s/run |\n" + rule + "---|---|\n";
-      for (const std::string& m : methods)
-        md += line(m + " (default)", [&](double level) { return find(all, model.spec.name, kind, level, m, "default"); });
+      if (!gridded.empty()) {
+        md += "\nDefaults (no tuning):\n\n" + head + " fewest points out | s/run |\n" + rule + "---|---|\n";
+        for (const std::string& m : methods)
+          md += line(m + " (default)", [&](double level) { return find(all, model.spec.name, kind, level, m, "default"); });
+      }
       // The grid and what it chose.
       std::string grids;
       for (const MethodSpec& m : spec.methods) {
