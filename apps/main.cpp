@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ constexpr int kExitInput = 3;
 constexpr int kExitInternal = 1;
 
 struct Options {
-  std::string input, output, config_file, reference, method;
+  std::string input, output, config_file, reference, method, save_stages;
   std::vector<std::string> sets;
   int threads = default_thread_count();
   std::uint64_t seed = 0;
@@ -53,12 +54,20 @@ int run_denoise(const Options& o) {
   const RunConfig config = RunConfig::load(o.config_file, assignments(o));
   const Cloud cloud = io::read_cloud(o.input);
   io::check_output_path(o.output);
+  std::function<void(const std::string&, const Points&)> on_stage;
+  if (!o.save_stages.empty()) {
+    io::check_output_path(o.save_stages + ".pilot.ply");
+    // Each intermediate is written (atomically) as soon as it exists, so a long run's phase I survives a stop.
+    on_stage = [&o](const std::string& stage, const Points& estimate) {
+      io::write_cloud(o.save_stages + "." + stage + ".ply", Cloud{estimate, {}});
+    };
+  }
   RunSummary summary;
   summary.set("input", o.input);
   summary.set("points", static_cast<long long>(cloud.size()));
   summary.set("method", config.method);
   summary.set("threads", static_cast<long long>(o.threads));
-  Points out = denoise(config, cloud, o.threads, &summary);
+  Points out = denoise(config, cloud, o.threads, &summary, on_stage);
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);
   if (o.json) fmt::print("{}", summary.to_json());
@@ -159,6 +168,8 @@ int main(int argc, char** argv) {
   denoise->add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   denoise->add_option("--seed", o.seed, "seed of every random choice (sets the config key `seed`)")
       ->each([&](const std::string&) { o.seed_given = true; });
+  denoise->add_option("--save-stages", o.save_stages,
+                      "also write each intermediate estimate to PREFIX.STAGE.ply (pcsd: pilot, phase1)");
   denoise->add_flag("--quiet", o.quiet, "print nothing on success");
   denoise->add_flag("--json", o.json, "print the run summary as JSON on stdout");
 

@@ -76,8 +76,13 @@ grep -q '"points": 6475' "$T/summary.json" || fail "summary JSON lacks points"
 "$PCSD" noise "$DATA/meshes/elephant.off" -o "$T/e.ply" --sigma 0.01 --relative --seed 2 --quiet
 small="--set similarity.window=30 --set laplacian.eigenvectors=20"
 "$PCSD" denoise "$T/e.ply" -o "$T/t1.ply" $small --threads 1 --quiet || fail "pcsd denoise (1 thread) failed"
-"$PCSD" denoise "$T/e.ply" -o "$T/t2.ply" $small --threads 2 --json >"$T/pcsd.json" || fail "pcsd denoise (2 threads) failed"
+"$PCSD" denoise "$T/e.ply" -o "$T/t2.ply" $small --threads 2 --json --save-stages "$T/s" >"$T/pcsd.json" ||
+  fail "pcsd denoise (2 threads) failed"
 cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2"
+# --save-stages: the phase-I snapshot is exactly what a one-phase run returns.
+"$PCSD" denoise "$T/e.ply" -o "$T/p1.ply" $small --set pipeline.phases=1 --quiet || fail "pcsd denoise (phases=1) failed"
+[ -s "$T/s.pilot.ply" ] || fail "--save-stages wrote no pilot"
+cmp -s "$T/s.phase1.ply" "$T/p1.ply" || fail "--save-stages phase1 differs from a phases=1 run"
 grep -q '"phase2.groups"' "$T/pcsd.json" || fail "the run summary lacks phase II"
 "$PCSD" config show --set mls.radius=2.5 | grep -q 'radius: 2.5' || fail "config show does not reflect --set"
 for c in "$(dirname "$0")"/../../configs/*.yaml; do

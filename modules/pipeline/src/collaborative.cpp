@@ -386,12 +386,15 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
     const auto denoiser = params_.pilot.make();
     if (!denoiser->keeps_points())
       throw ConfigError("pilot.type: '" + params_.pilot.type + "' drops or resamples points and cannot be a pilot");
+    pilot_ctx.on_stage = nullptr;  // the pilot's own intermediates are not this run's stages
     pilot = denoiser->denoise(noisy, pilot_ctx);
     if (ctx.summary) ctx.summary->merge(pilot_summary, "pilot.");
   }
+  if (ctx.on_stage) ctx.on_stage("pilot", pilot);
   const PhaseData one{pilot, noisy.points, nullptr, ctx.sigma, spacing};
   Points phase1 = Phase(params_.phases[0], one, 0, ctx).run();
   if (params_.pipeline.phases == 1) return phase1;
+  if (ctx.on_stage) ctx.on_stage("phase1", phase1);
   // Phase II: groups, transforms and basis on the phase-I output, which is also the Wiener oracle.
   const PhaseData two{phase1, noisy.points, &phase1, ctx.sigma, spacing};
   return Phase(params_.phases[1], two, 1, ctx).run();

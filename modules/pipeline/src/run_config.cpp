@@ -61,8 +61,10 @@ std::unique_ptr<Denoiser> RunConfig::make_denoiser() const {
   return registry<Denoiser>().create(method, method_params, method == kCollaborative ? "" : method);
 }
 
-Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary) {
+Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
+               std::function<void(const std::string&, const Points&)> on_stage) {
   RunContext ctx;
+  ctx.on_stage = std::move(on_stage);
   ctx.threads = threads;
   ctx.seed = config.seed;
   ctx.summary = summary;

@@ -5,6 +5,8 @@
 #include "pcsd/core/types.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 
 namespace pcsd {
 
@@ -14,6 +16,9 @@ struct RunContext {
   std::uint64_t seed = 0;    ///< seed of every random choice of the run
   double sigma = 0.0;        ///< noise std in absolute units if known (> 0); 0 = unknown
   RunSummary* summary = nullptr;  ///< where stages record figures (may be null)
+  /// Called with each intermediate estimate a denoiser produces (the collaborative method: "pilot",
+  /// "phase1"), so one run yields every stage's output for ablations; may be empty.
+  std::function<void(const std::string& stage, const Points& estimate)> on_stage;
 };
 
 class Denoiser {

@@ -40,7 +40,9 @@ struct RunConfig {
 };
 
 /// Runs the configured method: σ from the config or, for `auto`, estimated from the cloud (recorded in
-/// the summary); checks that one finite point comes back per input point.
-Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary);
+/// the summary); checks that one finite point comes back per input point. `on_stage` receives the
+/// method's intermediate estimates (see RunContext).
+Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
+               std::function<void(const std::string&, const Points&)> on_stage = {});
 
 }  // namespace pcsd
