@@ -160,7 +160,10 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   if (!(spacing > 0.0)) return 0.0;
   const std::size_t stride = std::max<std::size_t>(1, (points.size() + max_samples - 1) / max_samples);
   constexpr std::size_t kFitPoints = 40;      // points per local fit (the neighbourhood is thinned to this)
-  constexpr std::size_t kMinPoints = 24;
+  // Twice the quadric's six unknowns. Larger minimum neighbourhoods read the shape's own departure from
+  // a quadric as noise on coarsely sampled curved models: on clean bull/cow/elephant, 24 points gave
+  // σ̂ ≈ 0.2–0.4 spacings, 12 points half that (0.1% noise: +166–337% → +76–123%), with CAD models unchanged.
+  constexpr std::size_t kMinPoints = 12;
   constexpr double kWidthPerSigma = 3.0;      // a fit over radius ≥ 3σ no longer follows the noise
   constexpr double kGrowth = 1.4;
 
@@ -214,7 +217,7 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   };
   // The smallest radius on a geometric ladder that is wide compared with the σ it measures: smaller
   // ones follow the noise (underestimate), larger ones add shape misfit (overestimate).
-  double R = 2.5 * spacing, sigma = 0.0;
+  double R = 1.5 * spacing, sigma = 0.0;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
   for (int step = 0; step < 16; ++step, R *= kGrowth) {
     sigma = residual_scale(R);
     if (R >= kWidthPerSigma * sigma) break;
