@@ -27,7 +27,7 @@ constexpr int kExitInput = 3;
 constexpr int kExitInternal = 1;
 
 struct Options {
-  std::string input, output, config_file, reference, method, save_stages;
+  std::string input, output, config_file, reference, method, save_stages, per_point;
   std::vector<std::string> sets;
   int threads = default_thread_count();
   std::uint64_t seed = 0;
@@ -88,10 +88,21 @@ int run_noise(const Options& o) {
 int run_eval(const Options& o) {
   const Mesh reference = io::read_mesh(o.reference);
   const Cloud cloud = io::read_cloud(o.input);
+  if (!o.per_point.empty()) io::check_output_path(o.per_point, false);
   EvalOptions options;
   options.align = o.align;
   options.threads = o.threads;
   const ErrorReport r = evaluate(cloud.points, reference, options);
+  if (!o.per_point.empty()) {
+    // Residual maps: each point (after the alignment, if any) and its distance to the surface.
+    Points moved(cloud.points.size());
+    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = r.alignment(cloud.points[i]);
+    const std::vector<double> d2 = squared_distances(moved, MeshDistance(reference), o.threads);
+    std::string text;
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      text += fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", moved[i].x(), moved[i].y(), moved[i].z(), std::sqrt(d2[i]));
+    io::write_text(o.per_point, text);
+  }
   if (o.json) {
     nlohmann::ordered_json j;
     j["points"] = r.points;
@@ -187,6 +198,7 @@ int main(int argc, char** argv) {
   eval->add_option("--input", o.input, "cloud to evaluate")->required();
   eval->add_flag("--align", o.align, "minimise over a rigid motion first (eq. 11)");
   eval->add_flag("--json", o.json, "print JSON");
+  eval->add_option("--per-point", o.per_point, "also write every point and its distance to the surface (x y z d per line)");
   eval->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 4096));
 
   auto* experiment = app.add_subcommand("experiment", "run (or resume) a YAML experiment: tables, CSV, figures");

@@ -69,6 +69,9 @@ mls="--config $(dirname "$0")/../../configs/mls.yaml"
 "$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" >"$T/eval.txt" || fail "eval failed"
 grep -q '^points  *6475$' "$T/eval.txt" || fail "eval does not report 6475 points: $(cat "$T/eval.txt")"
 grep -q '^mse ' "$T/eval.txt" || fail "eval lacks mse"
+"$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" --per-point "$T/d.txt" >/dev/null || fail "eval --per-point"
+[ "$(awk 'NF == 4' "$T/d.txt" | wc -l)" = 6475 ] || fail "eval --per-point did not write 6475 'x y z d' lines"
+expect 3 "does not exist" - -- "$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" --per-point "$T/nodir/d.txt"
 "$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$out" --json --align | grep -q '"aligned": true' || fail "eval --json --align"
 "$PCSD" denoise "$T/n.ply" -o "$T/j.ply" $mls --json >"$T/summary.json" 2>/dev/null || fail "denoise --json"
 grep -q '"points": 6475' "$T/summary.json" || fail "summary JSON lacks points"
@@ -85,6 +88,9 @@ cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2
 cmp -s "$T/s.phase1.ply" "$T/p1.ply" || fail "--save-stages phase1 differs from a phases=1 run"
 grep -q '"phase2.groups"' "$T/pcsd.json" || fail "the run summary lacks phase II"
 "$PCSD" config show --set mls.radius=2.5 | grep -q 'radius: 2.5' || fail "config show does not reflect --set"
+# configs/default.yaml is the built-in default, spelled out: the two must not drift apart.
+"$PCSD" config show >"$T/builtin.yaml" && "$PCSD" config show --config "$(dirname "$0")/../../configs/default.yaml" >"$T/default.yaml" &&
+  cmp -s "$T/builtin.yaml" "$T/default.yaml" || fail "configs/default.yaml differs from the built-in defaults: $(diff "$T/builtin.yaml" "$T/default.yaml" | head -4)"
 for c in "$(dirname "$0")"/../../configs/*.yaml; do
   "$PCSD" config show --config "$c" >/dev/null || fail "$c does not load"
 done

@@ -53,7 +53,7 @@ struct GroupSettings {
   double mu = 1.0;
   std::string mu_units = "sigma";
   int max_group = 16;
-  int preselect = 0;
+  int preselect = 32;
   template <class V>
   void visit(V& v) {
     using namespace config;
