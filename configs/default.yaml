@@ -7,14 +7,18 @@
 #  - groups capped at the 16 best members, candidates from the W = 200 nearest patches, of which only the 32
 #    with the closest rotation-invariant shape descriptor are aligned by ICP (2.5-3x faster, and as accurate
 #    or better on fandisk, bunny and mech-holes-shark);
-#  - ICP also tries PCA-frame initial alignments (the paper aligns means only).
+#  - ICP also tries PCA-frame initial alignments (the paper aligns means only);
+#  - the MLS pilot is robust (Tukey-reweighted, cut at 3σ) with a wider window (5.5 instead of 4.5): the
+#    pcsd output follows its guide's errors, and this guide rounds creases less (final MSE, one seed:
+#    fandisk 0.5/1/2% −1/−9/−18%, mech-holes-shark 0.25/1/2% −6/−10/−14%, elephant −0…−2%, cow 0.25/2%
+#    0/−7% but 1% +9%).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
 pipeline:
   phases: 2
 pilot:
-  type: mls              # σ-aware radius (radius_units: auto)
+  type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ), radius 5.5
 sampling:
   type: fps
   coverage: 3

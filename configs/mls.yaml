@@ -6,3 +6,4 @@ mls:
   radius_units: spacing
   order: 2                # quadratic height field over the local plane
   iterations: 1
+  robust: 0               # plain least squares, as PCL's

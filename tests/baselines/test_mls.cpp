@@ -70,3 +70,28 @@ TEST_CASE("MLS lowers the error on fandisk (sigma = 0.01) at least 3x", "[baseli
   INFO(before << " -> " << after);
   CHECK(after * 3.0 < before);
 }
+
+TEST_CASE("robust MLS ignores neighbours far off the surface that plain MLS follows", "[baselines][mls]") {
+  // A noisy plane with every 5th point lifted by 10σ: plain least squares bends the surface towards the
+  // lifted points; the biweight gives them no weight.
+  Points cloud = test::noisy(test::plane(6000, 2.0, 11), 0.01, 12);
+  std::vector<char> lifted(cloud.size(), 0);
+  for (std::size_t i = 0; i < cloud.size(); i += 5) cloud[i].z() += 0.1, lifted[i] = 1;
+  auto inlier_mse = [&](const Points& out) {
+    double s = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!lifted[i]) s += out[i].z() * out[i].z(), ++n;
+    return s / static_cast<double>(n);
+  };
+  const MlsDenoiser::Params robust;  // the default: robust = 3
+  MlsDenoiser::Params least_squares;
+  least_squares.robust = 0.0;
+  REQUIRE(robust.robust > 0.0);
+  const double plain = inlier_mse(run_mls(cloud, 0.01, least_squares)), reweighted = inlier_mse(run_mls(cloud, 0.01, robust));
+  INFO("inliers: plain " << plain << ", robust " << reweighted);
+  CHECK(reweighted < 0.6 * plain);
+  SECTION("without a known σ the option does nothing") {
+    CHECK(run_mls(cloud, 0.0, robust) == run_mls(cloud, 0.0, least_squares));
+  }
+}

@@ -1,3 +1,4 @@
+#include "pcsd/baselines/mls.hpp"
 #include "pcsd/pipeline/run_config.hpp"
 #include "support/files.hpp"
 
@@ -84,7 +85,7 @@ TEST_CASE("configs extend others: merged by section, a new type replaces, ~ remo
   CHECK(c["similarity"]["type"].as<std::string>() == "ceres_point_to_plane");
   CHECK(c["similarity"]["window"].as<int>() == 200);  // replaced, not merged: the default again
   test::write_bytes(dir.file("drop.yaml"), "extends: base.yaml\nmls:\n  radius: ~\n");
-  CHECK(RunConfig::load(dir.file("drop.yaml"), {"method=mls"}).to_yaml()["mls"]["radius"].as<double>() == 4.5);
+  CHECK(RunConfig::load(dir.file("drop.yaml"), {"method=mls"}).to_yaml()["mls"]["radius"].as<double>() == MlsDenoiser::Params{}.radius);
   test::write_bytes(dir.file("bad_child.yaml"), "extends: base.yaml\n\nmls:\n  order: 7\n");
   CHECK_THROWS_WITH(RunConfig::load(dir.file("bad_child.yaml")), Contains("mls.order (" + dir.file("bad_child.yaml") + ":4)"));
   test::write_bytes(dir.file("bad_base.yaml"), "mls:\n  ordr: 1\n");

@@ -12,7 +12,7 @@ namespace pcsd {
 namespace {
 
 /// One MLS projection of every point onto the surface fitted around it.
-Points project_once(const Points& points, const MlsDenoiser::Params& p, double radius, int threads,
+Points project_once(const Points& points, const MlsDenoiser::Params& p, double radius, double sigma, int threads,
                     std::size_t& unchanged) {
   const KdTree tree(points);
   Points out(points.size());
@@ -45,6 +45,20 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
           kept[i] = 1;
           return;
         }
+        if (p.robust > 0.0 && sigma > 0.0) {
+          constexpr int kReweightings = 3;
+          const double cut = p.robust * sigma;
+          std::vector<double> rw(w.size());
+          for (int it = 0; it < kReweightings; ++it) {
+            for (std::size_t j = 0; j < idx.size(); ++j) {
+              const double u = fit.residual(points[idx[j]]) / cut;
+              rw[j] = std::abs(u) < 1.0 ? w[j] * (1.0 - u * u) * (1.0 - u * u) : 0.0;
+            }
+            LocalQuadric refit;
+            if (!fit_local_quadric(points, idx, rw, h, p.order, refit)) break;
+            fit = refit;
+          }
+        }
         Vec3 projected = fit.project(x);
         // A height field that shoots off the neighbourhood is not trusted; its plane is.
         if (!projected.allFinite() || (projected - x).norm() > h) {
@@ -69,8 +83,9 @@ Points MlsDenoiser::denoise(const Cloud& noisy, const RunContext& context) const
     const KdTree tree(current);
     const double spacing = median_spacing(current, tree, context.threads);
     radius *= spacing;
-    // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3); the constant was
-    // fitted over eight CGAL models and four noise levels (log residual ±0.2).
+    // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3). The constant of
+    // plain least squares, 4.5, was fitted over eight CGAL models and four noise levels (log residual ±0.2);
+    // the biweight (robust) tolerates a wider window, 5.5, since it stops following the far side of creases.
     if (params_.radius_units == "auto" && context.sigma > 0.0 && spacing > 0.0) radius *= std::cbrt(context.sigma / spacing);
     if (context.summary) context.summary->set("mls.spacing", spacing);
   }
@@ -80,7 +95,7 @@ Points MlsDenoiser::denoise(const Cloud& noisy, const RunContext& context) const
     StageTimer timer(context.summary, "mls");
     for (int it = 0; it < params_.iterations; ++it) {
       unchanged = 0;
-      current = project_once(current, params_, radius, context.threads, unchanged);
+      current = project_once(current, params_, radius, context.sigma, context.threads, unchanged);
     }
   }
   if (context.summary) {

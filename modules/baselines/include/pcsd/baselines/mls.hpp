@@ -13,11 +13,12 @@ class MlsDenoiser : public Denoiser {
  public:
   struct Params {
     std::string neighbourhood = "radius";
-    double radius = 4.5;
+    double radius = 5.5;
     std::string radius_units = "auto";
     int k = 30;
     int order = 2;
     int iterations = 1;
+    double robust = 3.0;
     template <class V>
     void visit(V& v) {
       using namespace config;
@@ -31,6 +32,10 @@ class MlsDenoiser : public Denoiser {
       v("k", k, "neighbour count when neighbourhood = knn (h = distance to the k-th)", at_least(3));
       v("order", order, "1: project on the local plane; 2: on a quadratic height field over it", between(1, 2));
       v("iterations", iterations, "times the projection is repeated on its own output", between(1, 100));
+      v("robust", robust,
+        "if > 0 (and σ is known): the fit is reweighted by Tukey's biweight of each neighbour's residual, cut off at "
+        "robust × σ, so points across a crease stop bending the surface; 0: plain least squares",
+        at_least(0.0));
     }
   };
   explicit MlsDenoiser(const Params& params) : params_(params) {}
