@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <functional>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 

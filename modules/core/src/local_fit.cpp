@@ -162,7 +162,8 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   constexpr std::size_t kFitPoints = 40;      // points per local fit (the neighbourhood is thinned to this)
   // Twice the quadric's six unknowns. Larger minimum neighbourhoods read the shape's own departure from
   // a quadric as noise on coarsely sampled curved models: on clean bull/cow/elephant, 24 points gave
-  // σ̂ ≈ 0.2–0.4 spacings, 12 points half that (0.1% noise: +166–337% → +76–123%), with CAD models unchanged.
+  // σ̂ ≈ 0.2–0.4 spacings, 12 points half that (0.1% noise: +166–337% → +76–123%); CAD models (fandisk,
+  // blade, mech-holes-shark) stay within ±9% at 0.5–2% noise.
   constexpr std::size_t kMinPoints = 12;
   constexpr double kWidthPerSigma = 3.0;      // a fit over radius ≥ 3σ no longer follows the noise
   constexpr double kGrowth = 1.4;
