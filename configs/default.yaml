@@ -8,17 +8,18 @@
 #    with the closest rotation-invariant shape descriptor are aligned by ICP (2.5-3x faster, and as accurate
 #    or better on fandisk, bunny and mech-holes-shark);
 #  - ICP also tries PCA-frame initial alignments (the paper aligns means only);
-#  - the MLS pilot is robust (Tukey-reweighted, cut at 3σ) with a wider window (5.5 instead of 4.5): the
-#    pcsd output follows its guide's errors, and this guide rounds creases less (final MSE, one seed:
-#    fandisk 0.5/1/2% −1/−9/−18%, mech-holes-shark 0.25/1/2% −6/−10/−14%, elephant −0…−2%, cow 0.25/2%
-#    0/−7% but 1% +9%).
+#  - the MLS pilot is robust (Tukey-reweighted, cut at 3σ): the pcsd output follows its guide's errors,
+#    and this guide neither rounds creases nor smooths away a coarse model's shape as much (final MSE,
+#    one seed, against the plain pilot: fandisk 0.5/1/2% +0.4/−5/−12%; at 0.25/1/2%: mech-holes-shark
+#    −4/−2/+0.4%, cow −30/+1/−3%, elephant −41/−10/−9%; cow and elephant at 0.1%: 5.2× and 3.0× the input
+#    MSE instead of 6.2× and 4.4×).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
 pipeline:
   phases: 2
 pilot:
-  type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ), radius 5.5
+  type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ)
 sampling:
   type: fps
   coverage: 3

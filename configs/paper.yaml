@@ -7,7 +7,6 @@ pipeline:
   phases: 2              # phase I hard thresholding, phase II Wiener filtering
 pilot:
   type: mls              # step 1: initial estimate by MLS (PCL's in the paper; radius unstated)
-  radius: 4.5            # × s (σ/s)^(1/3), s the spacing (radius_units: auto)
   robust: 0              # plain least squares, as PCL's
 sampling:
   type: fps

@@ -83,9 +83,8 @@ Points MlsDenoiser::denoise(const Cloud& noisy, const RunContext& context) const
     const KdTree tree(current);
     const double spacing = median_spacing(current, tree, context.threads);
     radius *= spacing;
-    // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3). The constant of
-    // plain least squares, 4.5, was fitted over eight CGAL models and four noise levels (log residual ±0.2);
-    // the biweight (robust) tolerates a wider window, 5.5, since it stops following the far side of creases.
+    // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3); the constant was
+    // fitted over eight CGAL models and four noise levels (log residual ±0.2).
     if (params_.radius_units == "auto" && context.sigma > 0.0 && spacing > 0.0) radius *= std::cbrt(context.sigma / spacing);
     if (context.summary) context.summary->set("mls.spacing", spacing);
   }

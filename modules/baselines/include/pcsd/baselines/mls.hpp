@@ -13,7 +13,7 @@ class MlsDenoiser : public Denoiser {
  public:
   struct Params {
     std::string neighbourhood = "radius";
-    double radius = 5.5;
+    double radius = 4.5;
     std::string radius_units = "auto";
     int k = 30;
     int order = 2;
