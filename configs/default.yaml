@@ -12,7 +12,10 @@
 #    and this guide neither rounds creases nor smooths away a coarse model's shape as much (final MSE,
 #    one seed, against the plain pilot: fandisk 0.5/1/2% +0.4/−5/−12%; at 0.25/1/2%: mech-holes-shark
 #    −4/−2/+0.4%, cow −30/+1/−3%, elephant −41/−10/−9%; cow and elephant at 0.1%: 5.2× and 3.0× the input
-#    MSE instead of 6.2× and 4.4×).
+#    MSE instead of 6.2× and 4.4×);
+#  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
+#    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
+#    mech-holes-shark at 0.25–2%: −0.6 to −6%).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
@@ -40,4 +43,4 @@ aggregation:
 phase1:
   shrinkage: {type: hard_threshold, lambda: 2.7}
 phase2:
-  shrinkage: {type: wiener, noise: paper}
+  shrinkage: {type: wiener, noise: sigma}

@@ -12,7 +12,7 @@ ablations:
     - {name: similarity_ceres, config: ../ablations/similarity_ceres.yaml}
     - {name: laplacian_belkin, config: ../ablations/laplacian_belkin.yaml}
     - {name: shrinkage_phase2_hard, config: ../ablations/shrinkage_phase2_hard.yaml}
-    - {name: shrinkage_wiener_sigma, config: ../ablations/shrinkage_wiener_sigma.yaml}
+    - {name: shrinkage_wiener_paper, config: ../ablations/shrinkage_wiener_paper.yaml}
     - {name: sampling_ess, config: ../ablations/sampling_ess.yaml}
     - {name: support_forward_search, config: ../ablations/support_forward_search.yaml}
     - {name: boundary_spectral, config: ../ablations/boundary_spectral.yaml}

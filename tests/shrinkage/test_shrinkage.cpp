@@ -26,6 +26,7 @@ TEST_CASE("hard thresholding follows eqs. 4-5", "[shrinkage]") {
 TEST_CASE("Wiener filtering follows eq. 10 (and the BM3D variant)", "[shrinkage]") {
   WienerShrinkage::Params p;
   p.keep_first = false;
+  p.noise = "paper";
   Eigen::VectorXd noisy(3), oracle(3);
   noisy << 3.0, 1.0, 0.5;
   oracle << 2.0, 0.0, 0.5;

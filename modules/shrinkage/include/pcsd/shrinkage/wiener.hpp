@@ -12,7 +12,7 @@ namespace pcsd {
 class WienerShrinkage : public Shrinkage {
  public:
   struct Params {
-    std::string noise = "paper";
+    std::string noise = "sigma";
     bool keep_first = true;
     template <class V>
     void visit(V& v) {
