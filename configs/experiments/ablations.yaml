@@ -13,6 +13,7 @@ ablations:
     - {name: laplacian_belkin, config: ../ablations/laplacian_belkin.yaml}
     - {name: shrinkage_phase2_hard, config: ../ablations/shrinkage_phase2_hard.yaml}
     - {name: shrinkage_wiener_paper, config: ../ablations/shrinkage_wiener_paper.yaml}
+    - {name: pilot_plain_mls, config: ../ablations/pilot_plain_mls.yaml}
     - {name: sampling_ess, config: ../ablations/sampling_ess.yaml}
     - {name: support_forward_search, config: ../ablations/support_forward_search.yaml}
     - {name: boundary_spectral, config: ../ablations/boundary_spectral.yaml}
