@@ -92,16 +92,13 @@ int run_eval(const Options& o) {
   EvalOptions options;
   options.align = o.align;
   options.threads = o.threads;
+  options.keep_distances = !o.per_point.empty();
   const ErrorReport r = evaluate(cloud.points, reference, options);
   if (!o.per_point.empty()) {
     // Residual maps: each point (after the alignment, if any) and its distance to the surface.
     Points moved(cloud.points.size());
     for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = r.alignment(cloud.points[i]);
-    const std::vector<double> d2 = squared_distances(moved, MeshDistance(reference), o.threads);
-    std::string text;
-    for (std::size_t i = 0; i < moved.size(); ++i)
-      text += fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", moved[i].x(), moved[i].y(), moved[i].z(), std::sqrt(d2[i]));
-    io::write_text(o.per_point, text);
+    io::write_text(o.per_point, distance_table(moved, r.squared));
   }
   if (o.json) {
     nlohmann::ordered_json j;

@@ -1,6 +1,7 @@
 #include "experiment_internal.hpp"
 
 #include "pcsd/core/io.hpp"
+#include "pcsd/metrics/evaluate.hpp"
 #include "pcsd/metrics/mesh_distance.hpp"
 
 #include <fmt/format.h>
@@ -139,12 +140,9 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
             if (fs::exists(file)) continue;
             Points out = noisy;
             if (cfg) run_one(*cfg, model, noisy, options.threads, &out);
-            std::string text;
-            std::unique_ptr<MeshDistance> surface;
-            if (model.has_mesh) surface = std::make_unique<MeshDistance>(model.mesh);
-            for (const Vec3& p : out)
-              text += fmt::format("{} {} {} {}\n", p.x(), p.y(), p.z(), surface ? std::sqrt(surface->closest(p).dist2) : 0.0);
-            io::write_text(file, text);
+            const std::vector<double> d2 = model.has_mesh ? squared_distances(out, MeshDistance(model.mesh), options.threads)
+                                                          : std::vector<double>(out.size(), 0.0);
+            io::write_text(file, distance_table(out, d2));
           }
         }
   }
@@ -154,6 +152,11 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
                                "eq. (11) (mean squared point-to-surface distance), MedSq its median. ±: std over seeds.\n\n",
                                spec.name, spec.description, plan.spec_file, spec.seeds.size(),
                                fmt::join(spec.seeds, ", "));
+  // A method without a grid has only its defaults: one row, labelled so, and none in the defaults table.
+  std::vector<std::string> gridded;
+  for (const MethodSpec& m : spec.methods)
+    if (m.grid.node.IsDefined() && !m.grid.node.IsNull()) gridded.push_back(m.name);
+  auto has_grid = [&](const std::string& m) { return std::find(gridded.begin(), gridded.end(), m) != gridded.end(); };
   for (const LoadedModel& model : models) {
     if (!model.has_mesh) continue;
     for (const std::string& kind : spec.noise.kinds) {
@@ -176,11 +179,6 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
         return l + "\n";
       };
       md += line("noisy input", [&](double level) { return find(all, model.spec.name, kind, level, "noisy", "input"); });
-      // A method without a grid has only its defaults: one row, labelled so, and none in the defaults table.
-      std::vector<std::string> gridded;
-      for (const MethodSpec& m : spec.methods)
-        if (m.grid.node.IsDefined() && !m.grid.node.IsNull()) gridded.push_back(m.name);
-      auto has_grid = [&](const std::string& m) { return std::find(gridded.begin(), gridded.end(), m) != gridded.end(); };
       for (const std::string& m : methods)
         md += line(m + (has_grid(m) ? " (tuned)" : " (default)"),
                    [&](double level) { return tuned(all, model.spec.name, kind, level, m); });

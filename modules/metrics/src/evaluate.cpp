@@ -1,11 +1,13 @@
 #include "pcsd/metrics/evaluate.hpp"
 
+#include "pcsd/core/error.hpp"
 #include "pcsd/core/geometry.hpp"
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/parallel.hpp"
 #include "pcsd/core/random.hpp"
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +19,14 @@ std::vector<double> squared_distances(const Points& points, const MeshDistance& 
   std::vector<double> d2(points.size());
   parallel_for(points.size(), threads, [&](std::size_t i) { d2[i] = surface.closest(points[i]).dist2; }, 256);
   return d2;
+}
+
+std::string distance_table(const Points& points, const std::vector<double>& squared) {
+  PCSD_CHECK(points.size() == squared.size(), "one squared distance per point");
+  std::string text;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    text += fmt::format("{} {} {} {}\n", points[i].x(), points[i].y(), points[i].z(), std::sqrt(squared[i]));
+  return text;
 }
 
 namespace {
@@ -95,7 +105,7 @@ ErrorReport evaluate(const Points& input, const Mesh& reference, const EvalOptio
   if (options.align) r.alignment = align_to_surface(input, surface, options.threads);
   const Points points = options.align ? transformed(input, r.alignment) : input;
 
-  const std::vector<double> d2 = squared_distances(points, surface, options.threads);
+  std::vector<double> d2 = squared_distances(points, surface, options.threads);
   r.mse = mean(d2);
   r.medsq = median(d2);
   std::vector<double> d(d2.size());
@@ -115,6 +125,7 @@ ErrorReport evaluate(const Points& input, const Mesh& reference, const EvalOptio
   const double max_to_points = back.empty() ? 0.0 : *std::max_element(back.begin(), back.end());
   r.chamfer = 0.5 * (r.mean_distance + mean(back));
   r.hausdorff = std::max(max_to_surface, max_to_points);
+  if (options.keep_distances) r.squared = std::move(d2);
   return r;
 }
 

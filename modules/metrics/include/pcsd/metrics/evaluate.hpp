@@ -4,6 +4,7 @@
 #include "pcsd/metrics/mesh_distance.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace pcsd {
@@ -13,6 +14,7 @@ struct EvalOptions {
   int threads = 1;
   /// Surface samples for the surface → points half of Chamfer and Hausdorff; 0 = max(10000, points).
   std::size_t surface_samples = 0;
+  bool keep_distances = false;  ///< also return every point's squared distance (ErrorReport::squared)
 };
 
 struct ErrorReport {
@@ -25,10 +27,14 @@ struct ErrorReport {
   double hausdorff = 0.0;      ///< max(max_p d(p, S), max_s d(s, P))
   bool aligned = false;
   RigidTransform alignment;    ///< applied to the points before measuring (identity unless aligned)
+  std::vector<double> squared; ///< per point, after the alignment; only with EvalOptions::keep_distances
 };
 
 /// Squared distance of every point to the surface.
 std::vector<double> squared_distances(const Points& points, const MeshDistance& surface, int threads);
+
+/// Residual maps as text: "x y z d" per line, d = √squared[i] (the point's distance to the surface).
+std::string distance_table(const Points& points, const std::vector<double>& squared);
 
 /// Rigid motion minimising the mean squared distance of the points to the surface (point-to-point ICP
 /// on closest surface points; starts at identity, never increases the error).
