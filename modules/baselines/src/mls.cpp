@@ -51,8 +51,7 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
           std::vector<double> rw(w.size());
           for (int it = 0; it < kReweightings; ++it) {
             for (std::size_t j = 0; j < idx.size(); ++j) {
-              const double u = fit.residual(points[idx[j]]) / cut;
-              rw[j] = std::abs(u) < 1.0 ? w[j] * (1.0 - u * u) * (1.0 - u * u) : 0.0;
+              rw[j] = tukey_biweight(fit.residual(points[idx[j]]) / cut, w[j]);
             }
             LocalQuadric refit;
             if (!fit_local_quadric(points, idx, rw, h, p.order, refit)) break;

@@ -139,7 +139,7 @@ bool loo_residual(const Points& p, const std::vector<Index>& idx, const Vec3& x,
     if (!(s > 0.0)) break;
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const double u = res[j] / (4.685 * s);  // Tukey's biweight, 95% efficiency constant
-      wt[j] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+      wt[j] = tukey_biweight(u);
     }
   }
   // Var(prediction) = σ² r₀ᵀ A⁻¹ (Σ w² r rᵀ) A⁻¹ r₀ for weighted least squares.

@@ -5,6 +5,7 @@
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/types.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace pcsd {
@@ -26,6 +27,12 @@ struct LocalQuadric {
   /// Principal curvatures (1 / length, signed with respect to axes.col(2)) and directions at the centroid.
   void curvature(double& k1, double& k2, Vec3& d1, Vec3& d2) const;
 };
+
+/// A prior weight w times Tukey's biweight (1 − u²)² for |u| < 1, else 0 (u = residual / cut-off): the
+/// weight of robust refits.
+inline double tukey_biweight(double u, double w = 1.0) {
+  return std::abs(u) < 1.0 ? w * (1.0 - u * u) * (1.0 - u * u) : 0.0;
+}
 
 /// Fits the plane, then (order 2 and ≥ 6 points in general position) the height field. `weights` may be
 /// empty (all 1). Returns false when not even a plane can be fitted (fewer than 3 points or zero weight).
