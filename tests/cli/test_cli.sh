@@ -53,6 +53,7 @@ expect 3 "$T/missing.ply: cannot open" "$out" -- "$PCSD" denoise "$T/missing.ply
 head -c 2000 "$T/n.ply" >"$T/trunc.ply"
 expect 3 "truncated binary body" "$out" -- "$PCSD" denoise "$T/trunc.ply" -o "$out"
 expect 3 "does not exist" "$T/nodir/out.ply" -- "$PCSD" denoise "$T/n.ply" -o "$T/nodir/out.ply"
+expect 3 "does not exist" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --save-stages "$T/nodir/s"
 expect 3 "unknown file extension '.stl'" "$T/out.stl" -- "$PCSD" denoise "$T/n.ply" -o "$T/out.stl"
 mkdir "$T/dir.ply"
 expect 3 "is a directory" "$out" -- "$PCSD" denoise "$T/dir.ply" -o "$out"
