@@ -27,6 +27,14 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# CHOLMOD (SuiteSparse, already a dependency of Debian's libceres-dev) factors the shifted Laplacians of
+# the eigensolver; SuiteSparse 5 ships no CMake config, so it is found by path.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(pcsd_cholmod INTERFACE)
+target_include_directories(pcsd_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(pcsd_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+add_library(pcsd::cholmod ALIAS pcsd_cholmod)
 
 # CTest must be included before any optional package that may cache BUILD_TESTING (CGAL 5.5 does).
 if(PCSD_BUILD_TESTS)

@@ -10,7 +10,7 @@ baselines=0
 [ "${1:-}" = "--with-baselines" ] && baselines=1
 
 packages=(cmake ninja-build g++ ccache libeigen3-dev libspectra-dev libnanoflann-dev libceres-dev
-          libyaml-cpp-dev libfmt-dev catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev)
+          libsuitesparse-dev libyaml-cpp-dev libfmt-dev catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev)
 ((baselines)) && packages+=(libpcl-dev libcgal-dev libtbb-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do

@@ -20,7 +20,7 @@ std::vector<Neighbor> brute_knn(const Points& pts, const Vec3& q, std::size_t k)
 }
 }  // namespace
 
-TEST_CASE("kd-tree queries match brute force", "[kdtree]") {
+TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") {
   Rng rng(11);
   Points pts(2000);
   for (auto& p : pts) p = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
@@ -41,6 +41,7 @@ TEST_CASE("kd-tree queries match brute force", "[kdtree]") {
     for (const auto& n : brute_knn(pts, query, pts.size()))
       if (n.dist2 <= r * r) want.push_back(n);
     REQUIRE(got.size() == want.size());
+    CHECK(tree.count(query, r) == want.size());
     for (std::size_t i = 0; i < got.size(); ++i) {
       CHECK(got[i].index == want[i].index);  // same order: (distance, index)
       CHECK(got[i].dist2 == want[i].dist2);
@@ -48,6 +49,8 @@ TEST_CASE("kd-tree queries match brute force", "[kdtree]") {
   }
   tree.knn(Vec3::Zero(), 10000, got);
   CHECK(got.size() == pts.size());
+  CHECK(tree.count(Vec3::Zero(), 10.0) == pts.size());
+  CHECK(tree.count(Vec3::Zero(), -1.0) == 0);
 }
 
 TEST_CASE("median spacing is the square root of the area per point, skips duplicates, handles degenerate clouds", "[kdtree]") {

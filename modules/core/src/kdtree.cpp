@@ -34,6 +34,21 @@ struct RadiusCollector {
   double worstDist() const { return radius2; }
 };
 
+/// Counts radius hits without storing them.
+struct RadiusCounter {
+  double radius2;
+  std::size_t hits = 0;
+  void init() { hits = 0; }
+  void clear() { hits = 0; }
+  std::size_t size() const { return hits; }
+  bool full() const { return true; }
+  bool addPoint(double dist2, std::size_t) {
+    if (dist2 <= radius2) ++hits;
+    return true;
+  }
+  double worstDist() const { return radius2; }
+};
+
 void sort_neighbors(std::vector<Neighbor>& v) {
   std::sort(v.begin(), v.end(), [](const Neighbor& a, const Neighbor& b) {
     return a.dist2 < b.dist2 || (a.dist2 == b.dist2 && a.index < b.index);
@@ -74,6 +89,13 @@ void KdTree::radius(const Vec3& q, double radius, std::vector<Neighbor>& out) co
   RadiusCollector collector{radius * radius, out};
   impl_->tree.findNeighbors(collector, q.data(), nanoflann::SearchParams(32, 0.0f, false));
   sort_neighbors(out);
+}
+
+std::size_t KdTree::count(const Vec3& q, double radius) const {
+  if (points_.empty() || !(radius >= 0)) return 0;
+  RadiusCounter counter{radius * radius};
+  impl_->tree.findNeighbors(counter, q.data(), nanoflann::SearchParams(32, 0.0f, false));
+  return counter.hits;
 }
 
 }  // namespace pcsd

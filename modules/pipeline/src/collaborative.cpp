@@ -345,8 +345,7 @@ GroupResult Phase::process(Index seed) const {
   for (Eigen::Index c = 0; c < n; ++c) {
     const std::size_t j = kept_member[static_cast<std::size_t>(c)];
     const Index i = kept_source[static_cast<std::size_t>(c)];
-    local_tree.radius(local[static_cast<std::size_t>(c)], spacing_, nn);
-    info.density = static_cast<double>(nn.size());
+    info.density = static_cast<double>(local_tree.count(local[static_cast<std::size_t>(c)], spacing_));
     info.distance_to_centre = (guide[i] - guide[group[j].centre]).norm();
     info.member_distance = group[j].distance;
     info.in_reference = j == 0;

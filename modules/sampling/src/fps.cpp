@@ -23,8 +23,7 @@ std::vector<Index> FarthestPointSampler::next(const SeedState& state) const {
   if (!by_count) {
     target.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      state.tree.radius(pts[i], state.patch_radius, nn);
-      target[i] = std::min<int>(params_.coverage, static_cast<int>(nn.size()));
+      target[i] = std::min<int>(params_.coverage, static_cast<int>(state.tree.count(pts[i], state.patch_radius)));
       short_of_target += target[i] > 0 ? 1 : 0;
     }
   }

@@ -25,6 +25,8 @@ class KdTree {
   void knn(const Vec3& q, std::size_t k, std::vector<Neighbor>& out) const;
   /// Every point with ‖p − q‖ ≤ radius.
   void radius(const Vec3& q, double radius, std::vector<Neighbor>& out) const;
+  /// How many points have ‖p − q‖ ≤ radius (the size of `radius`'s answer, without building it).
+  std::size_t count(const Vec3& q, double radius) const;
   std::size_t size() const { return points_.size(); }
   const Points& points() const { return points_; }
 
