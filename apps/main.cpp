@@ -34,6 +34,7 @@ struct Options {
   bool seed_given = false;
   bool quiet = false, json = false, align = false, relative = false, plan = false;
   double sigma = 0.0;
+  long long count = 0;
 };
 
 void add_config_options(CLI::App* cmd, Options& o) {
@@ -82,6 +83,15 @@ int run_noise(const Options& o) {
   const double sigma = o.relative ? o.sigma * BoundingBox::of(cloud.points).largest_side() : o.sigma;
   io::write_cloud(o.output, Cloud{add_gaussian_noise(cloud.points, sigma, o.seed), {}});
   if (!o.quiet) fmt::print(stderr, "added Gaussian noise, sigma = {} (absolute), seed {}\n", sigma, o.seed);
+  return 0;
+}
+
+int run_sample(const Options& o) {
+  if (o.count < 1 || o.count > 1000000000) throw UsageError(fmt::format("--count must be 1 to 1e9 points, not {}", o.count));
+  const Mesh mesh = io::read_mesh(o.input);
+  io::check_output_path(o.output);
+  io::write_cloud(o.output, Cloud{sample_surface(mesh, static_cast<std::size_t>(o.count), o.seed), {}});
+  if (!o.quiet) fmt::print(stderr, "sampled {} points uniformly by area, seed {}\n", o.count, o.seed);
   return 0;
 }
 
@@ -190,6 +200,13 @@ int main(int argc, char** argv) {
   noise->add_option("--seed", o.seed, "noise seed");
   noise->add_flag("--quiet", o.quiet, "print nothing on success");
 
+  auto* sample = app.add_subcommand("sample", "sample points uniformly by area on a mesh (scale inputs for benchmarks)");
+  sample->add_option("input", o.input, "mesh (.off or .ply with faces)")->required();
+  sample->add_option("-o,--output", o.output, "sampled cloud")->required();
+  sample->add_option("--count", o.count, "number of points")->required();
+  sample->add_option("--seed", o.seed, "sampling seed");
+  sample->add_flag("--quiet", o.quiet, "print nothing on success");
+
   auto* eval = app.add_subcommand("eval", "error of a cloud against a reference mesh");
   eval->add_option("--reference", o.reference, "reference mesh (.off or .ply with faces)")->required();
   eval->add_option("--input", o.input, "cloud to evaluate")->required();
@@ -222,6 +239,7 @@ int main(int argc, char** argv) {
   try {
     if (denoise->parsed()) return run_denoise(o);
     if (noise->parsed()) return run_noise(o);
+    if (sample->parsed()) return run_sample(o);
     if (eval->parsed()) return run_eval(o);
     if (show->parsed()) return run_config_show(o);
     if (methods->parsed()) return run_methods();

@@ -45,6 +45,9 @@ expect 2 "cannot open" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "
 expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads 0
 expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads many
 expect 2 "--sigma must be a positive number" "$out" -- "$PCSD" noise "$T/n.ply" -o "$out" --sigma -1
+expect 2 "--count must be 1 to 1e9 points, not 0" "$out" -- "$PCSD" sample "$DATA/meshes/fandisk.off" -o "$out" --count 0
+expect 2 "--count must be 1 to 1e9 points, not -5" "$out" -- "$PCSD" sample "$DATA/meshes/fandisk.off" -o "$out" --count -5
+expect 3 "has no faces" "$out" -- "$PCSD" sample "$T/n.ply" -o "$out" --count 10
 expect 2 "see pcsd --help" - -- "$PCSD" frobnicate
 expect 2 "see pcsd --help" - -- "$PCSD" denoise "$T/n.ply"
 
@@ -88,6 +91,13 @@ cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2
 [ -s "$T/s.pilot.ply" ] || fail "--save-stages wrote no pilot"
 cmp -s "$T/s.phase1.ply" "$T/p1.ply" || fail "--save-stages phase1 differs from a phases=1 run"
 grep -q '"phase2.groups"' "$T/pcsd.json" || fail "the run summary lacks phase II"
+# sample: area-uniform points on the mesh, the requested count, the same for the same seed.
+"$PCSD" sample "$DATA/meshes/fandisk.off" -o "$T/s1.ply" --count 500 --seed 4 --quiet || fail "sample failed"
+"$PCSD" sample "$DATA/meshes/fandisk.off" -o "$T/s2.ply" --count 500 --seed 4 --quiet
+cmp -s "$T/s1.ply" "$T/s2.ply" || fail "sample is not reproducible for a seed"
+"$PCSD" eval --reference "$DATA/meshes/fandisk.off" --input "$T/s1.ply" --json >"$T/s.json" || fail "eval of a sample failed"
+grep -q '"points": 500' "$T/s.json" || fail "sample did not write 500 points"
+python3 -c "import json,sys; sys.exit(0 if json.load(open('$T/s.json'))['mse'] < 1e-20 else 1)" || fail "sampled points are not on the mesh"
 "$PCSD" config show --set mls.radius=2.5 | grep -q 'radius: 2.5' || fail "config show does not reflect --set"
 # configs/default.yaml is the built-in default, spelled out: the two must not drift apart.
 "$PCSD" config show >"$T/builtin.yaml" && "$PCSD" config show --config "$(dirname "$0")/../../configs/default.yaml" >"$T/default.yaml" &&

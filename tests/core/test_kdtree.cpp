@@ -35,6 +35,7 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
       REQUIRE(got.size() == want.size());
       for (std::size_t i = 0; i < k; ++i) CHECK(got[i].dist2 == want[i].dist2);
     }
+    CHECK(tree.nearest(query).dist2 == brute_knn(pts, query, 1)[0].dist2);
     const double r = 0.02 + 0.1 * rng.uniform();
     tree.radius(query, r, got);
     std::vector<Neighbor> want;
@@ -51,6 +52,17 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
   CHECK(got.size() == pts.size());
   CHECK(tree.count(Vec3::Zero(), 10.0) == pts.size());
   CHECK(tree.count(Vec3::Zero(), -1.0) == 0);
+  // Patch-sized trees (answered by a scan): the nearest point, ties to the lower index.
+  const Points small(pts.begin(), pts.begin() + 30);
+  const KdTree small_tree(small);
+  for (int q = 0; q < 50; ++q) {
+    const Vec3 query(rng.uniform(), rng.uniform(), rng.uniform());
+    const Neighbor n = small_tree.nearest(query);
+    CHECK(n.index == brute_knn(small, query, 1)[0].index);
+    CHECK(n.dist2 == brute_knn(small, query, 1)[0].dist2);
+  }
+  const Points twins{Vec3(1, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0)};
+  CHECK(KdTree(twins).nearest(Vec3(0, 0, 0.1)).index == 1);
 }
 
 TEST_CASE("median spacing is the square root of the area per point, skips duplicates, handles degenerate clouds", "[kdtree]") {

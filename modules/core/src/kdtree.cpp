@@ -1,5 +1,7 @@
 #include "pcsd/core/kdtree.hpp"
 
+#include "pcsd/core/error.hpp"
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -49,6 +51,8 @@ struct RadiusCounter {
   double worstDist() const { return radius2; }
 };
 
+constexpr std::size_t kBruteForceBelow = 64;
+
 void sort_neighbors(std::vector<Neighbor>& v) {
   std::sort(v.begin(), v.end(), [](const Neighbor& a, const Neighbor& b) {
     return a.dist2 < b.dist2 || (a.dist2 == b.dist2 && a.index < b.index);
@@ -89,6 +93,25 @@ void KdTree::radius(const Vec3& q, double radius, std::vector<Neighbor>& out) co
   RadiusCollector collector{radius * radius, out};
   impl_->tree.findNeighbors(collector, q.data(), nanoflann::SearchParams(32, 0.0f, false));
   sort_neighbors(out);
+}
+
+Neighbor KdTree::nearest(const Vec3& q) const {
+  PCSD_CHECK(!points_.empty(), "nearest point of an empty cloud");
+  if (points_.size() <= kBruteForceBelow) {
+    // A patch-sized tree (ICP's reference) is answered faster by a scan than by a traversal.
+    Neighbor best{0, (points_[0] - q).squaredNorm()};
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+      const double d2 = (points_[i] - q).squaredNorm();
+      if (d2 < best.dist2) best = {static_cast<Index>(i), d2};
+    }
+    return best;
+  }
+  std::size_t index = 0;
+  double dist2 = 0.0;
+  nanoflann::KNNResultSet<double, std::size_t> result(1);
+  result.init(&index, &dist2);
+  impl_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  return {static_cast<Index>(index), dist2};
 }
 
 std::size_t KdTree::count(const Vec3& q, double radius) const {

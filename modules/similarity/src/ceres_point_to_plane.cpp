@@ -83,18 +83,17 @@ Alignment CeresPointToPlaneMatcher::align(const CloudModel& model, const Referen
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
 
-  std::vector<Neighbor> nn;
   // One outer iteration: re-associate each candidate point with its nearest reference sample, then let
   // Ceres minimise the (robust) point-to-plane cost for these correspondences.
   auto step = [&](IcpState& st, bool& small) {
     double cost = 0.0;
     for (std::size_t i = 0; i < cand.size(); ++i) {
       const Vec3 x = st.T(cand[i]);
-      ref.tree->knn(x, 1, nn);
-      corr[i].q = ref.points[nn[0].index] - o;
-      corr[i].n = ref.surface[nn[0].index].normal;
+      const Index j = ref.tree->nearest(x).index;
+      corr[i].q = ref.points[j] - o;
+      corr[i].n = ref.surface[j].normal;
       // The cost Ceres minimises: the robust loss of the squared residual.
-      const double r = corr[i].n.dot(x - ref.points[nn[0].index]);
+      const double r = corr[i].n.dot(x - ref.points[j]);
       double rho[3] = {r * r, 1.0, 0.0};
       if (loss) loss->Evaluate(r * r, rho);
       cost += rho[0];
@@ -128,8 +127,8 @@ Alignment CeresPointToPlaneMatcher::align(const CloudModel& model, const Referen
   double cost = 0.0;
   for (const Vec3& x0 : cand) {
     const Vec3 x = best.T(x0);
-    ref.tree->knn(x, 1, nn);
-    cost += point_to_plane(x, ref.points[nn[0].index], ref.surface[nn[0].index]);
+    const Index j = ref.tree->nearest(x).index;
+    cost += point_to_plane(x, ref.points[j], ref.surface[j]);
   }
   cost /= static_cast<double>(cand.size());
   if (params_.distance == "symmetric") cost = 0.5 * (cost + reverse_cost(m, ref, candidate, best.T, point_to_plane));

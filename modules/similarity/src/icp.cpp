@@ -100,13 +100,12 @@ double reverse_cost(const SurfaceCloud& model, const SurfacePatch& ref, const st
   Points moved(candidate.size());
   for (std::size_t i = 0; i < candidate.size(); ++i) moved[i] = T(model.cloud[candidate[i]]);
   const KdTree moved_tree(moved);
-  std::vector<Neighbor> nn;
   double cost = 0.0;
   for (const Vec3& q : ref.points) {
-    moved_tree.knn(q, 1, nn);
-    LocalSurface s = model.surface[candidate[nn[0].index]];
+    const Index j = moved_tree.nearest(q).index;
+    LocalSurface s = model.surface[candidate[j]];
     s.normal = T.R * s.normal, s.d1 = T.R * s.d1, s.d2 = T.R * s.d2;
-    cost += measure(q, moved[nn[0].index], s);
+    cost += measure(q, moved[j], s);
   }
   return cost / static_cast<double>(ref.points.size());
 }

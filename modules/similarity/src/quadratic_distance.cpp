@@ -68,7 +68,6 @@ Alignment QuadraticDistanceMatcher::align(const CloudModel& model, const Referen
   Points cand(candidate.size());
   for (std::size_t i = 0; i < candidate.size(); ++i) cand[i] = m.cloud[candidate[i]];
   const Vec3 o = ref.origin;
-  std::vector<Neighbor> nn;
 
   // One Gauss–Newton step on Σ F(T x) (eq. 1 with the quadratic approximant), linearised as
   // y = x + c × (x − o) + t.
@@ -78,8 +77,8 @@ Alignment QuadraticDistanceMatcher::align(const CloudModel& model, const Referen
     double cost = 0.0;
     for (const Vec3& x0 : cand) {
       const Vec3 x = st.T(x0);
-      ref.tree->knn(x, 1, nn);
-      const Foot f = foot_of(x, ref.points[nn[0].index], ref.surface[nn[0].index]);
+      const Index j = ref.tree->nearest(x).index;
+      const Foot f = foot_of(x, ref.points[j], ref.surface[j]);
       const double d = (x - f.point).dot(f.normal);
       const std::pair<const Vec3*, double> terms[3] = {
           {&f.normal, 1.0}, {&f.t1, alpha(d, f.k1)}, {&f.t2, alpha(d, f.k2)}};
@@ -114,8 +113,8 @@ Alignment QuadraticDistanceMatcher::align(const CloudModel& model, const Referen
   double cost = 0.0;
   for (const Vec3& x0 : cand) {
     const Vec3 x = best.T(x0);
-    ref.tree->knn(x, 1, nn);
-    cost += approximant(x, ref.points[nn[0].index], ref.surface[nn[0].index]);
+    const Index j = ref.tree->nearest(x).index;
+    cost += approximant(x, ref.points[j], ref.surface[j]);
   }
   cost /= static_cast<double>(cand.size());
   if (params_.distance == "symmetric") cost = 0.5 * (cost + reverse_cost(m, ref, candidate, best.T, approximant));

@@ -23,6 +23,9 @@ class KdTree {
 
   /// The k nearest points to q (fewer if the cloud is smaller), the query itself included if it is a point.
   void knn(const Vec3& q, std::size_t k, std::vector<Neighbor>& out) const;
+  /// The nearest point to q, as knn(q, 1) answers it but without allocating (the ICP's inner loop).
+  /// The cloud must not be empty.
+  Neighbor nearest(const Vec3& q) const;
   /// Every point with ‖p − q‖ ≤ radius.
   void radius(const Vec3& q, double radius, std::vector<Neighbor>& out) const;
   /// How many points have ‖p − q‖ ≤ radius (the size of `radius`'s answer, without building it).
