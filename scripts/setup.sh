@@ -11,7 +11,7 @@ baselines=0
 
 packages=(cmake ninja-build g++ ccache libeigen3-dev libspectra-dev libnanoflann-dev libceres-dev
           libsuitesparse-dev libyaml-cpp-dev libfmt-dev catch2 libbenchmark-dev libcli11-dev nlohmann-json3-dev)
-((baselines)) && packages+=(libpcl-dev libcgal-dev libtbb-dev python3-matplotlib python3-numpy)
+((baselines)) && packages+=(libpcl-dev libcgal-dev libtbb-dev python3-matplotlib python3-numpy time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

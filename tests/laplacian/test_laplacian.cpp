@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "pcsd/laplacian/knn_graph.hpp"
 #include "pcsd/laplacian/spectral_basis.hpp"
 #include "support/shapes.hpp"
@@ -42,4 +43,30 @@ TEST_CASE("the eigensolver helper: dense and Spectra agree, A-orthonormal, never
   SpectralSettings all;
   all.eigenvectors = 1000;
   CHECK(spectral_basis(op, all).vectors.cols() == 399);  // K < n
+}
+
+TEST_CASE("the eigensolver helper's large-patch factorisation (CHOLMOD) finds a grid graph's spectrum", "[laplacian]") {
+  // The m × m grid graph: eigenvalues (2 − 2cos(πi/m)) + (2 − 2cos(πj/m)). 25600 points is above the
+  // size where the helper switches from Eigen's simplicial to CHOLMOD's supernodal Cholesky.
+  const int m = 160;
+  std::vector<Eigen::Triplet<double>> t;
+  auto id = [m](int i, int j) { return i * m + j; };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      if (i + 1 < m) t.emplace_back(id(i, j), id(i + 1, j), 1.0), t.emplace_back(id(i + 1, j), id(i, j), 1.0);
+      if (j + 1 < m) t.emplace_back(id(i, j), id(i, j + 1), 1.0), t.emplace_back(id(i, j + 1), id(i, j), 1.0);
+    }
+  Eigen::SparseMatrix<double> W(m * m, m * m);
+  W.setFromTriplets(t.begin(), t.end());
+  LaplacianOperator op{graph_laplacian(W), {}};
+  std::vector<double> want;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) want.push_back(4.0 - 2.0 * std::cos(3.14159265358979323846 * i / m) - 2.0 * std::cos(3.14159265358979323846 * j / m));
+  std::sort(want.begin(), want.end());
+  SpectralSettings settings;
+  settings.eigenvectors = 6;
+  const SpectralBasis b = spectral_basis(op, settings);
+  REQUIRE(b.eigenvalues.size() == 6);
+  for (int k = 0; k < 6; ++k) CHECK(b.eigenvalues(k) == Approx(want[static_cast<std::size_t>(k)]).margin(1e-9));
+  CHECK((b.vectors.transpose() * b.vectors - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff() < 1e-8);
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Spectra/SymEigsShiftSolver.h>
 
@@ -15,10 +16,9 @@ namespace pcsd {
 namespace {
 
 // (M − sI)⁻¹ for Spectra's shift-invert mode. M is a Laplacian (positive semi-definite) and s < 0, so
-// M − sI is positive definite and CHOLMOD's supernodal Cholesky factors it. Spectra's own
-// SparseSymShiftSolve uses a general SparseLU, whose factorisation and solves took three quarters of a
-// configs/paper.yaml run (K = 100 on collaborative patches of 2-4·10⁴ points); this is 2.6x faster there
-// (with KdTree::count for the density), and as fast as Eigen's SimplicialLDLT on default-size patches.
+// M − sI is positive definite and a sparse Cholesky factors it. Spectra's own SparseSymShiftSolve uses a
+// general SparseLU, whose factorisation and solves took three quarters of a configs/paper.yaml run.
+template <class Solver>
 class CholeskyShiftSolve {
  public:
   using Scalar = double;
@@ -37,8 +37,27 @@ class CholeskyShiftSolve {
 
  private:
   const Eigen::SparseMatrix<double>& m_;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+  Solver solver_;
 };
+
+// Eigen's simplicial LDLᵀ is faster on small and medium patches (default config, ~400 points: 6.7 s
+// against 10.2 s of spectral CPU on fandisk; 20K-point patches: about even); CHOLMOD's supernodal
+// factorisation wins on the paper's largest collaborative patches (2.6-4.2·10⁴ points: 2.2x faster).
+constexpr Eigen::Index kSupernodalFrom = 24000;
+
+template <class Solver>
+void shift_invert(const Eigen::SparseMatrix<double>& M, Eigen::Index k, SpectralBasis& basis) {
+  // Shift-invert around a small negative shift: σ = 0 would be singular (constant null vector).
+  const double scale = std::max(1e-300, M.diagonal().cwiseAbs().maxCoeff());
+  CholeskyShiftSolve<Solver> opinv(M);
+  const Eigen::Index ncv = std::min<Eigen::Index>(M.rows(), std::max<Eigen::Index>(2 * k + 1, 20));
+  Spectra::SymEigsShiftSolver<CholeskyShiftSolve<Solver>> eigs(opinv, k, ncv, -1e-6 * scale);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful) throw Error("Spectra did not converge on a collaborative patch");
+  basis.eigenvalues = eigs.eigenvalues();
+  basis.vectors = eigs.eigenvectors();
+}
 
 }  // namespace
 
@@ -74,17 +93,10 @@ SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings
     if (eig.info() != Eigen::Success) throw Error("dense eigensolver failed on a collaborative patch");
     basis.eigenvalues = eig.eigenvalues().head(k);
     basis.vectors = eig.eigenvectors().leftCols(k);
+  } else if (n < kSupernodalFrom) {
+    shift_invert<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(M, k, basis);
   } else {
-    // Shift-invert around a small negative shift: σ = 0 would be singular (constant null vector).
-    const double scale = std::max(1e-300, M.diagonal().cwiseAbs().maxCoeff());
-    CholeskyShiftSolve opinv(M);
-    const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * k + 1, 20));
-    Spectra::SymEigsShiftSolver<CholeskyShiftSolve> eigs(opinv, k, ncv, -1e-6 * scale);
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
-    if (eigs.info() != Spectra::CompInfo::Successful) throw Error("Spectra did not converge on a collaborative patch");
-    basis.eigenvalues = eigs.eigenvalues();
-    basis.vectors = eigs.eigenvectors();
+    shift_invert<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(M, k, basis);
   }
   if (op.mass.size()) basis.vectors = inv_sqrt_mass.asDiagonal() * basis.vectors;
   if (op.mass.size() && settings.inner_product == "l2") {
