@@ -126,23 +126,30 @@ Points Phase::run() {
     const std::vector<Index> batch = sampler->next(state);
     t_sampling += seconds_since(t0);
     if (batch.empty()) break;
-    std::vector<GroupResult> results(batch.size());
-    parallel_for(batch.size(), ctx_.threads, [&](std::size_t b) { results[b] = process(batch[b]); });
-    // Reduce in seed order, so the output does not depend on the thread count.
-    for (std::size_t b = 0; b < batch.size(); ++b) {
-      const GroupResult& g = results[b];
-      seeds.push_back(batch[b]);
-      t_matching += g.t_matching, t_spectral += g.t_spectral;
-      if (g.skipped) ++skipped;
-      if (g.failed) ++failed;
-      if (g.skipped || g.failed) continue;
-      ++groups;
-      boundary += g.boundary ? 1 : 0;
-      support += g.support_fraction;
-      members += g.members;
-      extra_members += g.members - 1;
-      member_distance += g.member_distance_sum;
-      for (const Estimate& e : g.estimates) mean.add(e.point, e.position, e.weight);
+    // Groups are processed a chunk at a time and reduced in seed order, so the output does not depend on
+    // the thread count, and only one chunk's estimates (~400 × 40 bytes per group) are held at once,
+    // not a whole cloud's.
+    constexpr std::size_t kChunk = 1024;
+    std::vector<GroupResult> results;
+    for (std::size_t begin = 0; begin < batch.size(); begin += kChunk) {
+      const std::size_t count = std::min(kChunk, batch.size() - begin);
+      results.assign(count, GroupResult{});
+      parallel_for(count, ctx_.threads, [&](std::size_t b) { results[b] = process(batch[begin + b]); });
+      for (std::size_t b = 0; b < count; ++b) {
+        const GroupResult& g = results[b];
+        seeds.push_back(batch[begin + b]);
+        t_matching += g.t_matching, t_spectral += g.t_spectral;
+        if (g.skipped) ++skipped;
+        if (g.failed) ++failed;
+        if (g.skipped || g.failed) continue;
+        ++groups;
+        boundary += g.boundary ? 1 : 0;
+        support += g.support_fraction;
+        members += g.members;
+        extra_members += g.members - 1;
+        member_distance += g.member_distance_sum;
+        for (const Estimate& e : g.estimates) mean.add(e.point, e.position, e.weight);
+      }
     }
   }
   std::size_t without = 0;
