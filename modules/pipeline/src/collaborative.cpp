@@ -41,6 +41,7 @@ struct GroupResult {
   double member_distance_sum = 0;  ///< over accepted members other than the reference
   bool skipped = false;            ///< too few points in the reference patch
   bool failed = false;             ///< the numerics failed; the group is dropped
+  std::size_t dropped = 0;         ///< estimates dropped as implausible (moved too far)
   bool boundary = false;           ///< estimated by the linear (boundary) estimator
   double support_fraction = 1.0;   ///< share of the collaborative patch in the support
   double t_matching = 0, t_spectral = 0;
@@ -118,7 +119,7 @@ Points Phase::run() {
 
   WeightedMean mean(n);
   std::vector<Index> seeds;
-  std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0;
+  std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0, dropped = 0;
   double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0, support = 0;
   for (;;) {
     const auto t0 = Clock::now();
@@ -148,6 +149,7 @@ Points Phase::run() {
         members += g.members;
         extra_members += g.members - 1;
         member_distance += g.member_distance_sum;
+        dropped += g.dropped;
         for (const Estimate& e : g.estimates) mean.add(e.point, e.position, e.weight);
       }
     }
@@ -165,6 +167,7 @@ Points Phase::run() {
     summary->set(key("boundary_groups"), static_cast<long long>(boundary));
     summary->set(key("skipped_groups"), static_cast<long long>(skipped));
     summary->set(key("failed_groups"), static_cast<long long>(failed));
+    summary->set(key("dropped_estimates"), static_cast<long long>(dropped));
     summary->set(key("points_without_estimate"), static_cast<long long>(without));
     summary->add_time(key("sampling"), t_sampling);
     summary->add_time(key("matching_cpu"), t_matching);
@@ -330,12 +333,15 @@ GroupResult Phase::process(Index seed) const {
       return result;
     }
   }
-  // No shrinkage moves a point by more than the patch size plus the noise: a group that does has failed
-  // numerically, and is dropped (and counted) rather than emitted.
-  if (!estimate.allFinite() || (estimate - Fl).colwise().norm().maxCoeff() > r0_ + 5.0 * data_.sigma) {
+  // A group whose numerics failed is dropped (and counted) rather than emitted.
+  if (!estimate.allFinite()) {
     result.failed = true;
     return result;
   }
+  // No point's estimate should move by more than the patch size plus the noise. Those that do are dropped
+  // one by one (and counted): on the fringe of a very large collaborative patch (configs/paper.yaml, ~3·10⁴
+  // points) K eigenvectors cannot follow the tangential coordinates, while the rest of the group is sound.
+  const double max_move = r0_ + 5.0 * data_.sigma;
   // Density of the support around each point (for the inverse-density weight).
   Points local(static_cast<std::size_t>(n));
   for (Eigen::Index c = 0; c < n; ++c) local[static_cast<std::size_t>(c)] = Gl.col(c);
@@ -352,6 +358,10 @@ GroupResult Phase::process(Index seed) const {
   for (Eigen::Index c = 0; c < n; ++c) {
     const std::size_t j = kept_member[static_cast<std::size_t>(c)];
     const Index i = kept_source[static_cast<std::size_t>(c)];
+    if ((estimate.col(c) - Fl.col(c)).norm() > max_move) {
+      ++result.dropped;
+      continue;
+    }
     info.density = static_cast<double>(local_tree.count(local[static_cast<std::size_t>(c)], spacing_));
     info.distance_to_centre = (guide[i] - guide[group[j].centre]).norm();
     info.member_distance = group[j].distance;
