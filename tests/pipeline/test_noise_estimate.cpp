@@ -1,5 +1,9 @@
+#include "pcsd/core/io.hpp"
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/local_fit.hpp"
+#include "pcsd/metrics/evaluate.hpp"
+#include "pcsd/metrics/noise.hpp"
+#include "support/files.hpp"
 #include "support/shapes.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,4 +20,17 @@ TEST_CASE("the noise estimate is within 20% on a sphere, a cube and a plane, fro
       INFO("shape " << shape << " sigma " << sigma << " estimate " << estimate);
       CHECK(estimate == Approx(sigma).epsilon(0.2));
     }
+}
+
+TEST_CASE("the noise estimate stays within 25% on a densely sampled model where σ exceeds the point spacing", "[noise][data]") {
+  // 10⁵ area-uniform samples of elephant.off with 1% noise: σ ≈ 1.9 spacings. A ball of a few spacings
+  // truncates such noise, and the estimate once came out at a third of σ here (−64%).
+  const Mesh elephant = io::read_mesh(test::data_file("meshes/elephant.off"));
+  const Points clean = sample_surface(elephant, 100000, 1);
+  const double sigma = 0.01 * BoundingBox::of(clean).largest_side();
+  const Points noisy = add_gaussian_noise(clean, sigma, 1);
+  const KdTree tree(noisy);
+  const double estimate = estimate_noise_sigma(noisy, tree, 2);
+  INFO("sigma " << sigma << " estimate " << estimate);
+  CHECK(estimate == Approx(sigma).epsilon(0.25));
 }
