@@ -218,16 +218,18 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   };
   // The smallest radius on a geometric ladder that is wide compared with the σ it measures: smaller
   // ones follow the noise (underestimate), larger ones add shape misfit (overestimate).
-  double R = 1.5 * spacing, sigma = 0.0;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
-  for (int step = 0; step < 16; ++step, R *= kGrowth) {
-    sigma = residual_scale(R);
-    if (R < kWidthPerSigma * sigma) continue;
+  double R = 1.5 * spacing;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
+  double sigma = residual_scale(R);
+  for (int step = 1; step < 16; ++step) {
+    const bool wide = R >= kWidthPerSigma * sigma;
+    if (wide && sigma < 0.2 * R) break;
     // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise, and the
     // truncated scale grows with R as fast as R itself (σ̂ ∝ R) while still passing the width test.
     // A true noise scale stays put on the next rung.
-    if (sigma < 0.2 * R) break;
     const double next = residual_scale(R * kGrowth);
-    if (next < 1.3 * sigma) break;
+    if (wide && next < 1.3 * sigma) break;
+    R *= kGrowth;
+    sigma = next;
   }
   return sigma;
 }
