@@ -8,6 +8,8 @@
 #include "pcsd/pipeline/catalog.hpp"
 #include "pcsd/pipeline/run_config.hpp"
 
+#include "progress.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,8 +17,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -68,7 +73,17 @@ int run_denoise(const Options& o) {
   summary.set("points", static_cast<long long>(cloud.size()));
   summary.set("method", config.method);
   summary.set("threads", static_cast<long long>(o.threads));
-  Points out = denoise(config, cloud, o.threads, &summary, on_stage);
+  // Progress only where someone watches: a terminal, and not --quiet.
+  std::unique_ptr<cli::ProgressLine> progress;
+  std::function<void(const std::string&, std::size_t, std::size_t)> on_progress;
+  if (!o.quiet && ::isatty(::fileno(stderr))) {
+    progress = std::make_unique<cli::ProgressLine>(stderr);
+    on_progress = [line = progress.get()](const std::string& stage, std::size_t done, std::size_t total) {
+      line->update(stage, done, total);
+    };
+  }
+  Points out = denoise(config, cloud, o.threads, &summary, on_stage, on_progress);
+  if (progress) progress->clear();
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);
   if (o.json) fmt::print("{}", summary.to_json());
@@ -233,6 +248,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
+    // CLI11 reports an unknown first word as a missing subcommand; name the word instead.
+    const auto known = app.get_subcommands([&](CLI::App* sub) { return argc > 1 && sub->get_name() == argv[1]; });
+    if (argc > 1 && argv[1][0] != '-' && known.empty())
+      return error(kExitUsage, fmt::format("unknown command '{}' (see pcsd --help)", argv[1]));
     return error(kExitUsage, std::string(e.what()) + " (see pcsd --help)");
   }
 

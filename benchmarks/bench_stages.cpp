@@ -40,7 +40,7 @@ void matcher(benchmark::State& state, const std::string& name) {
   Points cloud = curved_patch(n, 1);
   const Eigen::AngleAxisd rot(0.3, Vec3(1, 2, 3).normalized());
   Rng rng(2);
-  for (const Vec3& x : curved_patch(n, 3)) cloud.push_back(rot * x + Vec3(5, 0, 0) + 0.01 * Vec3(rng.normal(), rng.normal(), rng.normal()));
+  for (const Vec3& x : curved_patch(n, 3)) cloud.push_back(rot * x + Vec3(5, 0, 0) + 0.01 * rng.normal3());
   std::vector<Index> ri, ci;
   for (Index i = 0; i < n; ++i) ri.push_back(i), ci.push_back(static_cast<Index>(n) + i);
   const auto m = registry<PatchMatcher>().create(name, kDefaults);
@@ -57,7 +57,7 @@ void laplacian(benchmark::State& state, const std::string& name) {
   Eigen::Matrix3Xd pts(3, static_cast<Eigen::Index>(16 * (n / 16)));
   Rng rng(6);
   for (Eigen::Index c = 0; c < pts.cols(); ++c)
-    pts.col(c) = base[static_cast<std::size_t>(c) % base.size()] + 0.003 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    pts.col(c) = base[static_cast<std::size_t>(c) % base.size()] + 0.003 * rng.normal3();
   const auto lap = registry<Laplacian>().create(name, kDefaults);
   const SpectralSettings settings;
   for (auto _ : state) benchmark::DoNotOptimize(spectral_basis(lap->build(pts), settings).eigenvalues.data());

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# CLI contract: exit codes, one-line errors, no output file on failure, end-to-end success path.
+# CLI contract, the success paths: outputs, summaries, stages, thread-count independence, sampling, configs.
+# The error paths are in test_bad_inputs.sh.
 # Usage: test_cli.sh PCSD_BINARY DATA_DIR
 set -u
 PCSD=$1
@@ -8,63 +9,11 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 failures=0
 
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect CODE PATTERN OUTPUT -- command...: exit code CODE, exactly one stderr line containing PATTERN,
-# and OUTPUT (if not "-") absent afterwards.
-expect() {
-  local code=$1 pattern=$2 output=$3
-  shift 4
-  "$@" >"$T/stdout" 2>"$T/stderr"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$T/stderr")
-  [ "$rc" = "$code" ] || fail "[$*] exit $rc, expected $code; stderr: $(cat "$T/stderr")"
-  [ "$lines" = 1 ] || fail "[$*] $lines stderr lines, expected 1: $(cat "$T/stderr")"
-  grep -qF -- "$pattern" "$T/stderr" || fail "[$*] stderr lacks '$pattern': $(cat "$T/stderr")"
-  if [ "$output" != - ] && [ -e "$output" ]; then fail "[$*] left an output file $output"; fi
-  ls "$T" | grep -q '\.tmp\.' && fail "[$*] left a temporary file"
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
 "$PCSD" noise "$DATA/meshes/fandisk.off" -o "$T/n.ply" --sigma 0.01 --seed 1 --quiet || fail "noise failed"
 out="$T/out.ply"
-
-# Config errors: exit 2.
-printf 'mls:\n  radiuss: 3\n' >"$T/unknown.yaml"
-expect 2 "mls.radiuss ($T/unknown.yaml:2): unknown key" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "$T/unknown.yaml"
-expect 2 "unknown denoiser type 'nope' (registered: bilateral," "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set pilot.type=nope
-expect 2 "unknown denoiser type 'nope'" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set method=nope
-printf 'mls: [1, 2\n' >"$T/bad.yaml"
-expect 2 "not valid YAML" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "$T/bad.yaml"
-expect 2 "mls.k (--set): expected an integer, got 'abc'" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set mls.k=abc
-expect 2 "mls.radius (--set): must be > 0, got -1" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set mls.radius=-1
-expect 2 "mls.radius (--set): must be > 0, got 0" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set mls.radius=0
-expect 2 "noise.sigma" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set noise.sigma=loud
-expect 2 "expected key.path=value" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --set oops
-expect 2 "cannot open" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --config "$T/none.yaml"
-expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads 0
-expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads many
-expect 2 "--sigma must be a positive number" "$out" -- "$PCSD" noise "$T/n.ply" -o "$out" --sigma -1
-expect 2 "--count must be 1 to 1e9 points, not 0" "$out" -- "$PCSD" sample "$DATA/meshes/fandisk.off" -o "$out" --count 0
-expect 2 "--count must be 1 to 1e9 points, not -5" "$out" -- "$PCSD" sample "$DATA/meshes/fandisk.off" -o "$out" --count -5
-expect 3 "has no faces" "$out" -- "$PCSD" sample "$T/n.ply" -o "$out" --count 10
-expect 2 "see pcsd --help" - -- "$PCSD" frobnicate
-expect 2 "see pcsd --help" - -- "$PCSD" denoise "$T/n.ply"
-
-# Input/output errors: exit 3.
-expect 3 "$T/missing.ply: cannot open" "$out" -- "$PCSD" denoise "$T/missing.ply" -o "$out"
-head -c 2000 "$T/n.ply" >"$T/trunc.ply"
-expect 3 "truncated binary body" "$out" -- "$PCSD" denoise "$T/trunc.ply" -o "$out"
-expect 3 "does not exist" "$T/nodir/out.ply" -- "$PCSD" denoise "$T/n.ply" -o "$T/nodir/out.ply"
-expect 3 "does not exist" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --save-stages "$T/nodir/s"
-expect 3 "unknown file extension '.stl'" "$T/out.stl" -- "$PCSD" denoise "$T/n.ply" -o "$T/out.stl"
-mkdir "$T/dir.ply"
-expect 3 "is a directory" "$out" -- "$PCSD" denoise "$T/dir.ply" -o "$out"
-: >"$T/empty.xyz"
-expect 3 "empty file" "$out" -- "$PCSD" denoise "$T/empty.xyz" -o "$out"
-printf '0 0 0\n1 2 x\n' >"$T/garbage.xyz"
-expect 3 "garbage.xyz:2: 'x' is not a number" "$out" -- "$PCSD" denoise "$T/garbage.xyz" -o "$out"
-expect 3 "has no faces" - -- "$PCSD" eval --reference "$T/n.ply" --input "$T/n.ply"
 
 # Success path (MLS on fandisk: fast; the collaborative method is checked on a small cloud below).
 mls="--config $(dirname "$0")/../../configs/mls.yaml"
@@ -86,6 +35,20 @@ small="--set similarity.window=30 --set laplacian.eigenvectors=20"
 "$PCSD" denoise "$T/e.ply" -o "$T/t2.ply" $small --threads 2 --json --save-stages "$T/s" >"$T/pcsd.json" ||
   fail "pcsd denoise (2 threads) failed"
 cmp -s "$T/t1.ply" "$T/t2.ply" || fail "output differs between --threads 1 and 2"
+"$PCSD" denoise "$T/e.ply" -o "$T/t3.ply" $small --threads 2 --quiet || fail "pcsd denoise (2 threads, again) failed"
+cmp -s "$T/t2.ply" "$T/t3.ply" || fail "output differs between two runs with --threads 2"
+grep -q '"points_restored": 0' "$T/pcsd.json" || fail "the run summary lacks points_restored = 0"
+# Progress: on a terminal's stderr (script(1) provides one), never with --quiet, never into a file.
+if command -v script >/dev/null; then
+  script -qfec "'$PCSD' denoise '$T/e.ply' -o '$T/tty.ply' $small" "$T/tty.log" >/dev/null || fail "denoise on a terminal failed"
+  grep -q 'phase 2 groups: [0-9]* of [0-9]*' "$T/tty.log" || fail "no progress line on a terminal: $(head -c 300 "$T/tty.log")"
+  cmp -s "$T/t2.ply" "$T/tty.ply" || fail "showing progress changed the output"
+  script -qfec "'$PCSD' denoise '$T/e.ply' -o '$T/tty.ply' $small --quiet" "$T/tty.log" >/dev/null
+  grep -q 'groups' "$T/tty.log" && fail "--quiet on a terminal showed progress"
+fi
+"$PCSD" denoise "$T/e.ply" -o "$T/f.ply" $small 2>"$T/summary.txt"
+grep -q 'groups: ' "$T/summary.txt" && fail "progress was written into a file"
+grep -q 'points_restored' "$T/summary.txt" || fail "the text summary lacks points_restored"
 # --save-stages: the phase-I snapshot is exactly what a one-phase run returns.
 "$PCSD" denoise "$T/e.ply" -o "$T/p1.ply" $small --set pipeline.phases=1 --quiet || fail "pcsd denoise (phases=1) failed"
 [ -s "$T/s.pilot.ply" ] || fail "--save-stages wrote no pilot"

@@ -71,7 +71,7 @@ TEST_CASE("contract: every matcher recovers rotations up to 30° and translation
           Rng rng(7);
           Points cloud = ref;
           for (const Vec3& x : resampled ? curved_patch(300, 99) : ref)
-            cloud.push_back(rot * x + mo.shift + (resampled ? Vec3(0.002 * Vec3(rng.normal(), rng.normal(), rng.normal())) : Vec3::Zero()));
+            cloud.push_back(rot * x + mo.shift + (resampled ? Vec3(0.002 * rng.normal3()) : Vec3::Zero()));
           std::vector<Index> ri, ci;
           for (Index i = 0; i < 300; ++i) ri.push_back(i), ci.push_back(300 + i);
           YAML::Node params(YAML::NodeType::Map);

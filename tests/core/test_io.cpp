@@ -167,6 +167,17 @@ TEST_CASE("malformed files give an InputError with file and position", "[io]") {
              Contains("face.off:6") && Contains("bad vertex index '7'"));
   CHECK_THAT(error_reading(put("hdr.off", "OFX\n")), Contains("not an OFF file"));
   CHECK_THROWS_WITH(io::read_mesh(put("cloud.xyz", "0 0 0\n")), Contains("has no faces"));
+  // Found by fuzz_ply: a second vertex element (without the first's normals) once left normals for only
+  // some points; repeated elements and format lines are refused.
+  CHECK_THAT(error_reading(put("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                            "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                                            "element vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                                            "end_header\n0 0 0 0 0 1\n1 1 1\n2 2 2\n")),
+             Contains("twice.ply:10") && Contains("element 'vertex' declared again (first on line 3)"));
+  CHECK_THAT(error_reading(put("format2.ply", "ply\nformat ascii 1.0\nformat binary_big_endian 1.0\nend_header\n")),
+             Contains("format2.ply:3") && Contains("a second 'format' line"));
+  CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/ply-two-vertex-elements.ply"),
+             Contains("a second 'format' line"));
 }
 
 TEST_CASE("writes are atomic: a failed write leaves no file", "[io]") {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <limits>
 
 using namespace pcsd;
 
@@ -23,12 +24,12 @@ std::vector<Neighbor> brute_knn(const Points& pts, const Vec3& q, std::size_t k)
 TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") {
   Rng rng(11);
   Points pts(2000);
-  for (auto& p : pts) p = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+  for (auto& p : pts) p = rng.uniform3();
   for (int i = 0; i < 50; ++i) pts.push_back(pts[static_cast<std::size_t>(i)]);  // exact duplicates
   const KdTree tree(pts);
   std::vector<Neighbor> got;
   for (int q = 0; q < 200; ++q) {
-    const Vec3 query = q % 2 ? pts[rng.below(pts.size())] : Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    const Vec3 query = q % 2 ? pts[rng.below(pts.size())] : rng.uniform3();
     for (std::size_t k : {1, 7, 40}) {
       tree.knn(query, k, got);
       const auto want = brute_knn(pts, query, k);
@@ -56,7 +57,7 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
   const Points small(pts.begin(), pts.begin() + 30);
   const KdTree small_tree(small);
   for (int q = 0; q < 50; ++q) {
-    const Vec3 query(rng.uniform(), rng.uniform(), rng.uniform());
+    const Vec3 query = rng.uniform3();
     const Neighbor n = small_tree.nearest(query);
     CHECK(n.index == brute_knn(small, query, 1)[0].index);
     CHECK(n.dist2 == brute_knn(small, query, 1)[0].dist2);
@@ -93,6 +94,26 @@ TEST_CASE("principal frame finds the plane normal, right-handed", "[geometry]") 
   CHECK(f.axes.determinant() == Approx(1.0));
   CHECK(f.eigenvalues(2) == Approx(0.0).margin(1e-12));
   CHECK(f.eigenvalues(0) >= f.eigenvalues(1));
+}
+
+TEST_CASE("implausible output points are restored from the input or dropped and counted", "[geometry]") {
+  const Points input{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1}, {0.5, 0.5, 0.5}};
+  const BoundingBox box = BoundingBox::of(input);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Points wild{{0.1, 0, 0}, {nan, 0, 0}, {0, inf, 0}, {1.04, 1.04, -0.04}, {0.5, 0.5, 1.2}};
+  Points out = wild;
+  CHECK(restore_implausible(out, input, box, 0.05, true) == 3);
+  CHECK(out[0] == wild[0]);  // inside: kept
+  CHECK(out[1] == input[1]);
+  CHECK(out[2] == input[2]);
+  CHECK(out[3] == wild[3]);  // within the margin: kept
+  CHECK(out[4] == input[4]);
+  out = wild;
+  CHECK(restore_implausible(out, input, box, 0.05, false) == 3);
+  REQUIRE(out.size() == 2);
+  CHECK((out[0] == wild[0] && out[1] == wild[3]));
+  out = input;
+  CHECK(restore_implausible(out, input, box, 0.0, true) == 0);
 }
 
 TEST_CASE("parallel_for gives the same result for any thread count and reports the lowest error", "[parallel]") {

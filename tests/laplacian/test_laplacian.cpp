@@ -48,9 +48,9 @@ TEST_CASE("the eigensolver helper: dense and Spectra agree, A-orthonormal, never
 TEST_CASE("the eigensolver helper's large-patch factorisation (CHOLMOD) finds a grid graph's spectrum", "[laplacian]") {
   // The m × m grid graph: eigenvalues (2 − 2cos(πi/m)) + (2 − 2cos(πj/m)). 25600 points is above the
   // size where the helper switches from Eigen's simplicial to CHOLMOD's supernodal Cholesky.
-  const int m = 160;
+  constexpr int m = 160;
   std::vector<Eigen::Triplet<double>> t;
-  auto id = [m](int i, int j) { return i * m + j; };
+  auto id = [](int i, int j) { return i * m + j; };
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < m; ++j) {
       if (i + 1 < m) t.emplace_back(id(i, j), id(i + 1, j), 1.0), t.emplace_back(id(i + 1, j), id(i, j), 1.0);

@@ -16,9 +16,9 @@ Mesh random_mesh(std::size_t triangles, std::uint64_t seed) {
   Rng rng(seed);
   Mesh m;
   for (std::size_t t = 0; t < triangles; ++t) {
-    const Vec3 a(rng.uniform(), rng.uniform(), rng.uniform());
-    Vec3 b = a + 0.2 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-    Vec3 c = a + 0.2 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    const Vec3 a = rng.uniform3();
+    Vec3 b = a + 0.2 * (rng.uniform3() - Vec3::Constant(0.5));
+    Vec3 c = a + 0.2 * (rng.uniform3() - Vec3::Constant(0.5));
     if (t % 17 == 0) c = a + 0.5 * (b - a);  // collinear
     if (t % 23 == 0) b = a;                  // repeated corner
     const Index base = static_cast<Index>(m.vertices.size());
@@ -32,9 +32,8 @@ Mesh random_mesh(std::size_t triangles, std::uint64_t seed) {
 TEST_CASE("closest point on a triangle is never beaten by dense samples of it", "[metrics]") {
   Rng rng(3);
   for (int trial = 0; trial < 200; ++trial) {
-    const Vec3 a(rng.normal(), rng.normal(), rng.normal()), b(rng.normal(), rng.normal(), rng.normal()),
-        c(rng.normal(), rng.normal(), rng.normal());
-    const Vec3 p = 2.0 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    const Vec3 a = rng.normal3(), b = rng.normal3(), c = rng.normal3();
+    const Vec3 p = 2.0 * rng.normal3();
     const Vec3 q = closest_point_on_triangle(p, a, b, c);
     // q lies on the triangle: barycentric coordinates in [0, 1].
     const Vec3 n = (b - a).cross(c - a);
@@ -53,7 +52,7 @@ TEST_CASE("BVH point-to-mesh distance equals brute force", "[metrics]") {
   const MeshDistance bvh(mesh);
   Rng rng(10);
   for (int q = 0; q < 500; ++q) {
-    const Vec3 p(1.4 * rng.uniform() - 0.2, 1.4 * rng.uniform() - 0.2, 1.4 * rng.uniform() - 0.2);
+    const Vec3 p = 1.4 * rng.uniform3() - Vec3::Constant(0.2);
     double brute = std::numeric_limits<double>::infinity();
     for (const auto& t : mesh.triangles)
       brute = std::min(brute, (closest_point_on_triangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - p).squaredNorm());

@@ -14,7 +14,7 @@ inline Points sphere(std::size_t n, double r, std::uint64_t seed) {
   Points p(n);
   for (auto& x : p) {
     Vec3 v;
-    do v = Vec3(rng.normal(), rng.normal(), rng.normal());
+    do v = rng.normal3();
     while (v.norm() < 1e-9);
     x = r * v.normalized();
   }
@@ -77,7 +77,7 @@ inline Mesh uv_sphere(int rings, int segments, double r) {
 inline Points noisy(const Points& p, double sigma, std::uint64_t seed) {
   Rng rng(seed);
   Points out(p);
-  for (auto& x : out) x += sigma * Vec3(rng.normal(), rng.normal(), rng.normal());
+  for (auto& x : out) x += sigma * rng.normal3();
   return out;
 }
 

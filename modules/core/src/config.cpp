@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cmath>
 
+#include <sys/stat.h>
+
 namespace pcsd::config {
 
 // ---- Section --------------------------------------------------------------------------------------------
@@ -142,10 +144,23 @@ std::string Describer::constraint(const OneOf& o) {
 // ---- codecs ---------------------------------------------------------------------------------------------
 
 namespace detail {
+namespace {
+/// A value as it can be shown on one line: control bytes escaped, long values cut.
+std::string printable(const std::string& text) {
+  constexpr std::size_t kMax = 60;
+  std::string out;
+  for (const char c : text.substr(0, kMax)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += u < 0x20 || u == 0x7f ? fmt::format("\\x{:02x}", u) : std::string(1, c);
+  }
+  return text.size() > kMax ? out + "..." : out;
+}
+}  // namespace
+
 std::string type_error(const YAML::Node& n, const char* expected) {
   std::string got;
   if (n.IsNull()) got = "no value";
-  else if (n.IsScalar()) got = "'" + n.Scalar() + "'";
+  else if (n.IsScalar()) got = "'" + printable(n.Scalar()) + "'";
   else if (n.IsSequence()) got = "a list";
   else if (n.IsMap()) got = "a section";
   else got = "nothing";
@@ -271,6 +286,10 @@ void record_origin(const YAML::Node& node, const std::string& path, const std::s
 
 YAML::Node load_file(const std::string& file, Source& source, int depth) {
   if (depth > 16) throw ConfigError("config file '" + file + "': `extends:` chain too deep (a cycle?)");
+  // Only a regular file: a folder, a FIFO or /dev/zero would fail obscurely or never end.
+  struct stat st{};
+  if (::stat(file.c_str(), &st) != 0) throw ConfigError("config file '" + file + "': cannot open it");
+  if (!S_ISREG(st.st_mode)) throw ConfigError("config file '" + file + "': not a regular file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);

@@ -1,5 +1,6 @@
 #include "pcsd/core/geometry.hpp"
 
+#include "pcsd/core/error.hpp"
 #include "pcsd/core/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -79,6 +80,24 @@ Frame principal_frame(const Points& points, const std::vector<Index>& indices, c
   frame.axes.col(2) = frame.axes.col(0).cross(frame.axes.col(1));
   frame.eigenvalues = Vec3(eig.eigenvalues()(2), eig.eigenvalues()(1), eig.eigenvalues()(0));
   return frame;
+}
+
+std::size_t restore_implausible(Points& output, const Points& input, const BoundingBox& box, double margin,
+                                bool one_per_input) {
+  const Vec3 lo = box.min - Vec3::Constant(margin), hi = box.max + Vec3::Constant(margin);
+  const auto plausible = [&](const Vec3& p) {
+    return p.allFinite() && (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  };
+  const std::size_t before = output.size();
+  if (!one_per_input) {
+    output.erase(std::remove_if(output.begin(), output.end(), [&](const Vec3& p) { return !plausible(p); }), output.end());
+    return before - output.size();
+  }
+  PCSD_CHECK(output.size() == input.size(), "one output point per input point");
+  std::size_t replaced = 0;
+  for (std::size_t i = 0; i < output.size(); ++i)
+    if (!plausible(output[i])) output[i] = input[i], ++replaced;
+  return replaced;
 }
 
 }  // namespace pcsd

@@ -71,6 +71,7 @@ Header parse_header(const std::string& path, const std::string& bytes) {
     if (tok[0] == "end_header") break;
     if (tok[0] == "format") {
       if (tok.size() != 3) fail_at_line(path, ln, "bad 'format' line");
+      if (have_format) fail_at_line(path, ln, "a second 'format' line");
       if (tok[1] == "ascii") h.encoding = Encoding::ascii;
       else if (tok[1] == "binary_little_endian") h.encoding = Encoding::le;
       else if (tok[1] == "binary_big_endian") h.encoding = Encoding::be;
@@ -80,6 +81,10 @@ Header parse_header(const std::string& path, const std::string& bytes) {
       std::size_t count = 0;
       if (tok.size() != 3 || !parse_int(tok[2], count))
         fail_at_line(path, ln, "bad 'element' line (expected: element NAME COUNT)");
+      // A repeated element would be ambiguous (which 'vertex' holds the points?), so it is refused.
+      for (const Element& e : h.elements)
+        if (e.name == tok[1])
+          fail_at_line(path, ln, fmt::format("element '{}' declared again (first on line {})", e.name, e.header_line));
       h.elements.push_back({std::string(tok[1]), count, {}, ln});
     } else if (tok[0] == "property") {
       if (h.elements.empty()) fail_at_line(path, ln, "'property' before any 'element'");

@@ -25,7 +25,7 @@ Points add_outliers(const Points& clean, double sigma, double fraction, std::uin
   Rng rng(seed, 0x0071);  // a stream of its own, so the Gaussian part equals add_gaussian_noise's
   for (std::size_t i = 0; i < out.size(); ++i)
     if (rng.uniform() < fraction)
-      out[i] = box.min + Vec3(rng.uniform(), rng.uniform(), rng.uniform()).cwiseProduct(box.max - box.min);
+      out[i] = box.min + rng.uniform3().cwiseProduct(box.max - box.min);
   return out;
 }
 

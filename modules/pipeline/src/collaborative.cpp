@@ -11,6 +11,7 @@
 #include "pcsd/core/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -67,6 +68,7 @@ class Phase {
  private:
   GroupResult process(Index seed) const;
   std::string key(const char* what) const { return "phase" + std::to_string(index_ + 1) + "." + what; }
+  std::string progress_name() const { return "phase " + std::to_string(index_ + 1) + " groups"; }
 
   const PhaseStages& st_;
   const PhaseData& data_;
@@ -132,10 +134,15 @@ Points Phase::run() {
     // not a whole cloud's.
     constexpr std::size_t kChunk = 1024;
     std::vector<GroupResult> results;
+    const std::size_t planned = seeds.size() + batch.size();
     for (std::size_t begin = 0; begin < batch.size(); begin += kChunk) {
       const std::size_t count = std::min(kChunk, batch.size() - begin);
       results.assign(count, GroupResult{});
-      parallel_for(count, ctx_.threads, [&](std::size_t b) { results[b] = process(batch[begin + b]); });
+      std::atomic<std::size_t> done{seeds.size()};
+      parallel_for(count, ctx_.threads, [&](std::size_t b) {
+        results[b] = process(batch[begin + b]);
+        if (ctx_.on_progress) ctx_.on_progress(progress_name(), ++done, planned);
+      });
       for (std::size_t b = 0; b < count; ++b) {
         const GroupResult& g = results[b];
         seeds.push_back(batch[begin + b]);
@@ -395,6 +402,7 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
   if (ctx.summary) ctx.summary->set("spacing", spacing);
   Points pilot;
   {
+    if (ctx.on_progress) ctx.on_progress("pilot", 0, 0);
     StageTimer timer(ctx.summary, "pilot");
     RunSummary pilot_summary;  // the pilot's own figures, kept apart from this run's
     RunContext pilot_ctx = ctx;

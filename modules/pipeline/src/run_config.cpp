@@ -1,5 +1,6 @@
 #include "pcsd/pipeline/run_config.hpp"
 
+#include "pcsd/core/geometry.hpp"
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/local_fit.hpp"
 #include "pcsd/core/registry.hpp"
@@ -62,16 +63,31 @@ std::unique_ptr<Denoiser> RunConfig::make_denoiser() const {
 }
 
 Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
-               std::function<void(const std::string&, const Points&)> on_stage) {
+               std::function<void(const std::string&, const Points&)> on_stage,
+               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress) {
+  // Every method runs on the cloud moved to its bounding-box centre: a scan in survey coordinates
+  // (10⁶ units from the origin) would otherwise lose most of its digits in second-moment sums, and the
+  // result would depend on where the cloud happens to sit.
+  const BoundingBox box = BoundingBox::of(cloud.points);
+  const Vec3 centre = box.empty() ? Vec3::Zero() : Vec3(0.5 * (box.min + box.max));
+  Cloud centred = cloud;
+  for (Vec3& p : centred.points) p -= centre;
+  const auto uncentred = [&centre](Points points) {
+    for (Vec3& p : points) p += centre;
+    return points;
+  };
+
   RunContext ctx;
-  ctx.on_stage = std::move(on_stage);
+  if (on_stage) ctx.on_stage = [&](const std::string& stage, const Points& estimate) { on_stage(stage, uncentred(estimate)); };
+  ctx.on_progress = std::move(on_progress);
   ctx.threads = threads;
   ctx.seed = config.seed;
   ctx.summary = summary;
   if (config.noise.sigma.automatic) {
+    if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
-    const KdTree tree(cloud.points);
-    ctx.sigma = estimate_noise_sigma(cloud.points, tree, threads);
+    const KdTree tree(centred.points);
+    ctx.sigma = estimate_noise_sigma(centred.points, tree, threads);
     if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
   } else {
     ctx.sigma = config.noise.sigma.value;
@@ -81,12 +97,23 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
   const auto denoiser = config.make_denoiser();
   {
     StageTimer timer(summary, "total");
-    out = denoiser->denoise(cloud, ctx);
+    out = denoiser->denoise(centred, ctx);
   }
   PCSD_CHECK(!denoiser->keeps_points() || out.size() == cloud.size(), "a denoiser must return one point per input point");
-  for (const Vec3& p : out) PCSD_CHECK(p.allFinite(), "a denoiser returned a non-finite point");
-  if (summary) summary->set("points_out", static_cast<long long>(out.size()));
-  return out;
+  // The last line of defence, whatever the method (a baseline may emit NaN or far-away points): a point
+  // that is not finite or lies outside the input's box grown by kOutputMargin of its largest side (+3σ)
+  // goes back to its input position, or is dropped by a method that does not keep points; either is counted.
+  constexpr double kOutputMargin = 0.05;
+  BoundingBox centred_box;
+  if (!box.empty()) centred_box.min = box.min - centre, centred_box.max = box.max - centre;
+  const std::size_t replaced = restore_implausible(out, centred.points, centred_box,
+                                                   kOutputMargin * box.largest_side() + 3.0 * ctx.sigma,
+                                                   denoiser->keeps_points());
+  if (summary) {
+    summary->set(denoiser->keeps_points() ? "points_restored" : "points_dropped", static_cast<long long>(replaced));
+    summary->set("points_out", static_cast<long long>(out.size()));
+  }
+  return uncentred(std::move(out));
 }
 
 }  // namespace pcsd

@@ -4,6 +4,7 @@
 #include "pcsd/core/summary.hpp"
 #include "pcsd/core/types.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -19,6 +20,9 @@ struct RunContext {
   /// Called with each intermediate estimate a denoiser produces (the collaborative method: "pilot",
   /// "phase1"), so one run yields every stage's output for ablations; may be empty.
   std::function<void(const std::string& stage, const Points& estimate)> on_stage;
+  /// Progress of a long stage: `done` of `total` work items (0 = not known yet), e.g. groups of a phase.
+  /// Called from worker threads, possibly at once: it must be thread-safe and cheap. May be empty.
+  std::function<void(const std::string& stage, std::size_t done, std::size_t total)> on_progress;
 };
 
 class Denoiser {

@@ -29,4 +29,10 @@ Frame principal_frame(const Points& points, const std::vector<Index>& indices = 
 /// The median of a vector (copied, not reordered in place). Empty → 0.
 double median(std::vector<double> values);
 
+/// Keeps `output` plausible against the `input` it came from: a point that is not finite or lies outside
+/// `box` grown by `margin` on every side is replaced by input[i] (when `one_per_input`: output[i] belongs
+/// to input[i]) or else removed. Returns how many points were replaced or removed.
+std::size_t restore_implausible(Points& output, const Points& input, const BoundingBox& box, double margin,
+                                bool one_per_input);
+
 }  // namespace pcsd

@@ -1,6 +1,8 @@
 #pragma once
 /// A portable random generator. std::normal_distribution and friends are implementation-defined, so
 /// results would differ between libstdc++ and libc++ builds; this one gives the same stream everywhere.
+#include "pcsd/core/types.hpp"
+
 #include <cmath>
 #include <cstdint>
 
@@ -33,6 +35,17 @@ class Rng {
     do r = next();
     while (r >= limit);
     return r % n;
+  }
+  /// Random vectors, drawn in a fixed order. Vec3(rng.uniform(), rng.uniform(), rng.uniform()) would not
+  /// be portable: function arguments are evaluated in an unspecified order (GCC right to left, clang left
+  /// to right). The order is z, y, x, as GCC evaluated those expressions, so existing seeds keep their data.
+  Vec3 uniform3() {
+    const double z = uniform(), y = uniform();
+    return {uniform(), y, z};
+  }
+  Vec3 normal3() {
+    const double z = normal(), y = normal();
+    return {normal(), y, z};
   }
   /// Standard normal, Box–Muller (both values of a pair are used).
   double normal() {

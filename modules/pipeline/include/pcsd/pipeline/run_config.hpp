@@ -40,9 +40,12 @@ struct RunConfig {
 };
 
 /// Runs the configured method: σ from the config or, for `auto`, estimated from the cloud (recorded in
-/// the summary); checks that one finite point comes back per input point. `on_stage` receives the
-/// method's intermediate estimates (see RunContext).
+/// the summary). The method runs on the cloud moved to its bounding-box centre; every point it returns
+/// is finite and inside the input's bounding box grown by 5% of its largest side (+3σ), or else replaced by
+/// its input point and counted (`points_restored`). `on_stage` receives the method's intermediate estimates,
+/// `on_progress` its progress (see RunContext).
 Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
-               std::function<void(const std::string&, const Points&)> on_stage = {});
+               std::function<void(const std::string&, const Points&)> on_stage = {},
+               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {});
 
 }  // namespace pcsd

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang, in build-asan/, which also
+# holds the libFuzzer targets of scripts/fuzz.sh). The optional PCL/CGAL baselines are not built there:
+# their libraries are not instrumented. Any sanitizer report fails the test that triggered it.
+# Reduced for time (instrumented code runs 3-5x slower): tests/cli/test_cli.sh (success paths, which the
+# plain build covers) is left out, and the bad-input matrix gives the collaborative method smaller groups
+# on its valid clouds (PCSD_TEST_QUICK); every Catch2 case and every bad input still runs.
+#   scripts/sanitize.sh [ctest arguments, e.g. -E pattern]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh >&2
+packages=(clang libclang-rt-14-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo=sudo
+  echo "sanitize: installing ${missing[*]}" >&2
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPCSD_SANITIZE=ON -DPCSD_FUZZ=ON
+         -DPCSD_BUILD_BENCHMARKS=OFF)
+command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+[ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -G Ninja "${options[@]}" >/dev/null
+cmake --build build-asan
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+[ "${1:-}" = --build-only ] && exit 0
+PCSD_TEST_QUICK=1 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E '^cli$' "$@"

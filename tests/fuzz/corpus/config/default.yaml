@@ -1,0 +1,46 @@
+# What a user should run: the collaborative method with settings chosen on several CGAL models and
+# synthetic shapes. Differences from configs/paper.yaml, and why:
+#  - seeds by coverage (every point in ≥ 3 patches) instead of a fixed P = 400, which leaves points of
+#    unevenly sampled models without estimates;
+#  - K = 30 eigenvectors instead of 100: the threshold does the work, and fewer high-frequency vectors
+#    keep less noise (fandisk σ = 0.01: 1.83e-5 against 2.05e-5 with K = 100);
+#  - groups capped at the 16 best members, candidates from the W = 200 nearest patches, of which only the 32
+#    with the closest rotation-invariant shape descriptor are aligned by ICP (2.5-3x faster, and as accurate
+#    or better on fandisk, bunny and mech-holes-shark);
+#  - ICP also tries PCA-frame initial alignments (the paper aligns means only);
+#  - the MLS pilot is robust (Tukey-reweighted, cut at 3σ): the pcsd output follows its guide's errors,
+#    and this guide neither rounds creases nor smooths away a coarse model's shape as much (final MSE,
+#    one seed, against the plain pilot: fandisk 0.5/1/2% +0.4/−5/−12%; at 0.25/1/2%: mech-holes-shark
+#    −4/−2/+0.4%, cow −30/+1/−3%, elephant −41/−10/−9%; cow and elephant at 0.1%: 5.2× and 3.0× the input
+#    MSE instead of 6.2× and 4.4×);
+#  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
+#    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
+#    mech-holes-shark at 0.25–2%: −0.6 to −6%).
+method: pcsd
+noise:
+  sigma: auto            # estimated from the data; give a number when it is known
+pipeline:
+  phases: 2
+pilot:
+  type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ)
+sampling:
+  type: fps
+  coverage: 3
+patch:
+  radius: 2.5            # r0 of eq. (8), × the point spacing
+similarity:
+  type: quadratic_distance
+  init: pca
+  window: 200
+  preselect: 32
+  mu: 1.0                # × σ
+  max_group: 16
+laplacian:
+  type: knn_graph
+  eigenvectors: 30
+aggregation:
+  type: paper
+phase1:
+  shrinkage: {type: hard_threshold, lambda: 2.7}
+phase2:
+  shrinkage: {type: wiener, noise: sigma}

@@ -1,0 +1,6 @@
+// libFuzzer target: the PLY reader (see fuzz_readers.hpp).
+#include "fuzz_readers.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return pcsd::fuzz::read_one(pcsd::io::detail::read_ply, data, size);
+}
