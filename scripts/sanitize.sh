@@ -8,19 +8,7 @@
 #   scripts/sanitize.sh [ctest arguments, e.g. -E pattern]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh >&2
-packages=(clang libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" = 0 ] || sudo=sudo
-  echo "sanitize: installing ${missing[*]}" >&2
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+scripts/setup.sh --with-sanitizers >&2
 options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPCSD_SANITIZE=ON -DPCSD_FUZZ=ON
          -DPCSD_BUILD_BENCHMARKS=OFF)
 command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -1,5 +1,20 @@
-# Shared by the CLI tests: sourced with PCSD, T (a scratch folder) and failures set.
+# Shared by the CLI test scripts: `source lib.sh "$@"` with the arguments PCSD_BINARY DATA_DIR.
+# Sets PCSD, DATA, T (a scratch folder, removed on exit) and the failure count; `finish` ends the script.
 # shellcheck shell=bash
+set -u
+PCSD=$1
+DATA=$2
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+failures=0
+
+finish() {
+  if [ "$failures" -gt 0 ]; then
+    echo "$failures $1 check(s) failed"
+    exit 1
+  fi
+  echo "all $1 checks passed"
+}
 
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 

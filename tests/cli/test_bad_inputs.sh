@@ -5,14 +5,8 @@
 # input's bounding box. With MATRIX_TABLE=FILE the matrix is also written as a Markdown table.
 # Usage: test_bad_inputs.sh PCSD_BINARY DATA_DIR
 # PCSD_TEST_QUICK=1 (the sanitizer run) gives the collaborative method smaller groups on the valid clouds.
-set -u
-PCSD=$1
-DATA=$2
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-failures=0
 # shellcheck source=lib.sh
-source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/lib.sh" "$@"
 [ -n "${MATRIX_TABLE:-}" ] && printf '| case | message | exit |\n|---|---|---|\n' >"$MATRIX_TABLE"
 
 "$PCSD" noise "$DATA/meshes/elephant.off" -o "$T/n.ply" --sigma 0.01 --relative --seed 2 --quiet || fail "noise failed"
@@ -177,19 +171,25 @@ valid "PLY: big-endian body" "$T/big_endian.ply" "$T/be.out.ply" --method mls
 "$PCSD" denoise "$T/little_endian.ply" -o "$T/le.out.ply" --method mls --quiet
 cmp -s "$T/be.out.ply" "$T/le.out.ply" || fail "big-endian PLY gave another result than the same little-endian cloud"
 
-# Survey coordinates: 10⁶ units from the origin gives the centred cloud's result, translated back.
+# Survey coordinates: 10⁶ units from the origin gives the centred cloud's result, translated back; and 1%
+# uniform outliers in the box. Both are made from the noisy elephant.
 python3 - "$T" <<'PY'
-import struct, sys
+import random, struct, sys
 T = sys.argv[1]
 data = open(T + "/n.ply", "rb").read()
 end = data.index(b"end_header\n") + len(b"end_header\n")
 n = int(next(l for l in data[:end].decode().splitlines() if l.startswith("element vertex")).split()[2])
 pts = [struct.unpack_from("<3d", data, end + 24 * i) for i in range(n)]
+def xyz(name, points):
+    with open(T + "/" + name, "w") as f:
+        for p in points: f.write("%.17g %.17g %.17g\n" % tuple(p))
 off = (1e6, -2e6, 1e6)
-with open(T + "/far.xyz", "w") as f:
-    for p in pts: f.write("%.17g %.17g %.17g\n" % tuple(c + o for c, o in zip(p, off)))
-with open(T + "/near.xyz", "w") as f:  # the same rounded coordinates, moved back: only the offset differs
-    for p in pts: f.write("%.17g %.17g %.17g\n" % tuple((c + o) - o for c, o in zip(p, off)))
+xyz("far.xyz", [[c + o for c, o in zip(p, off)] for p in pts])
+xyz("near.xyz", [[(c + o) - o for c, o in zip(p, off)] for p in pts])  # the same rounding, moved back
+lo = [min(p[k] for p in pts) for k in range(3)]; hi = [max(p[k] for p in pts) for k in range(3)]
+rng = random.Random(3)
+xyz("outliers.xyz", pts + [[rng.uniform(lo[k], hi[k]) for k in range(3)] for _ in range(n // 100)])
+xyz("inliers.xyz", pts)
 PY
 for m in mls pcsd; do
   "$PCSD" denoise "$T/far.xyz" -o "$T/far.$m.xyz" --method $m --quiet "${quick[@]}" || fail "[offset $m] denoise failed"
@@ -226,22 +226,7 @@ python3 -c "import sys; sys.exit(0 if abs($far_mse / $near_mse - 1) < 0.05 else 
   fail "[offset pcsd] MSE $far_mse 10⁶ units away, $near_mse at the origin"
 row "cloud 10⁶ units from the origin" "$(printf 'processed: MLS within %s of the result at the origin; pcsd MSE %.4e against %.4e' "$offset_check" "$far_mse" "$near_mse")" 0
 
-# 1% uniform outliers in the box: processed, and the inliers still come out better than they went in.
-python3 - "$T" <<'PY'
-import random, struct, sys
-T = sys.argv[1]
-data = open(T + "/n.ply", "rb").read()
-end = data.index(b"end_header\n") + len(b"end_header\n")
-n = int(next(l for l in data[:end].decode().splitlines() if l.startswith("element vertex")).split()[2])
-pts = [struct.unpack_from("<3d", data, end + 24 * i) for i in range(n)]
-lo = [min(p[k] for p in pts) for k in range(3)]; hi = [max(p[k] for p in pts) for k in range(3)]
-rng = random.Random(3)
-outliers = [tuple(rng.uniform(lo[k], hi[k]) for k in range(3)) for _ in range(n // 100)]
-with open(T + "/outliers.xyz", "w") as f:
-    for p in pts + outliers: f.write("%.17g %.17g %.17g\n" % p)
-with open(T + "/inliers.xyz", "w") as f:
-    for p in pts: f.write("%.17g %.17g %.17g\n" % p)
-PY
+# The outliers: processed, and the inliers still come out better than they went in.
 valid "1% uniform outliers" "$T/outliers.xyz" "$T/outliers.out.xyz"
 head -n "$(wc -l <"$T/inliers.xyz")" "$T/outliers.out.xyz" >"$T/inliers.out.xyz"
 in_mse=$(mse "$T/inliers.xyz" "$DATA/meshes/elephant.off")
@@ -249,8 +234,4 @@ out_mse=$(mse "$T/inliers.out.xyz" "$DATA/meshes/elephant.off")
 python3 -c "import sys; sys.exit(0 if $out_mse < $in_mse else 1)" ||
   fail "[outliers] inlier MSE $out_mse after denoising, $in_mse before"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures bad-input check(s) failed"
-  exit 1
-fi
-echo "all bad-input checks passed"
+finish bad-input

@@ -2,15 +2,8 @@
 # CLI contract, the success paths: outputs, summaries, stages, thread-count independence, sampling, configs.
 # The error paths are in test_bad_inputs.sh.
 # Usage: test_cli.sh PCSD_BINARY DATA_DIR
-set -u
-PCSD=$1
-DATA=$2
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-failures=0
-
 # shellcheck source=lib.sh
-source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/lib.sh" "$@"
 
 "$PCSD" noise "$DATA/meshes/fandisk.off" -o "$T/n.ply" --sigma 0.01 --seed 1 --quiet || fail "noise failed"
 out="$T/out.ply"
@@ -69,8 +62,4 @@ for c in "$(dirname "$0")"/../../configs/*.yaml; do
   "$PCSD" config show --config "$c" >/dev/null || fail "$c does not load"
 done
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures CLI check(s) failed"
-  exit 1
-fi
-echo "all CLI checks passed"
+finish CLI
