@@ -176,6 +176,12 @@ TEST_CASE("malformed files give an InputError with file and position", "[io]") {
              Contains("twice.ply:10") && Contains("element 'vertex' declared again (first on line 3)"));
   CHECK_THAT(error_reading(put("format2.ply", "ply\nformat ascii 1.0\nformat binary_big_endian 1.0\nend_header\n")),
              Contains("format2.ply:3") && Contains("a second 'format' line"));
+  // Also from fuzz_ply: an element with no properties and a huge count is read at once, not item by item.
+  const std::string empty_element = "ply\nformat ascii 1.0\nelement camera 900000000000000000\nelement vertex 1\n"
+                                    "property float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+  CHECK(io::read_cloud(put("empty_element.ply", empty_element)).points.at(0) == Vec3(1, 2, 3));
+  CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/ply-element-without-properties.ply"),
+             Contains("ply-element-without-properties.ply"));
   CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/ply-two-vertex-elements.ply"),
              Contains("a second 'format' line"));
 }

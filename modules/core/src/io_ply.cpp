@@ -246,6 +246,9 @@ RawGeometry read_ply(const std::string& path, const std::string& bytes) {
       if (iface < 0) iface = index_of(e, "vertex_index");
       if (iface >= 0 && !e.props[static_cast<std::size_t>(iface)].list) iface = -1;
     }
+    // An element without properties holds nothing to read, however many items it declares (found by
+    // fuzz_ply: 6·10¹⁷ empty items kept the reader busy for good).
+    if (e.props.empty()) continue;
     std::vector<double> values(e.props.size());
     std::vector<std::int64_t> polygon;
     for (std::size_t item = 0; item < e.count; ++item) {
