@@ -68,7 +68,6 @@ class Phase {
  private:
   GroupResult process(Index seed) const;
   std::string key(const char* what) const { return "phase" + std::to_string(index_ + 1) + "." + what; }
-  std::string progress_name() const { return "phase " + std::to_string(index_ + 1) + " groups"; }
 
   const PhaseStages& st_;
   const PhaseData& data_;
@@ -119,6 +118,7 @@ Points Phase::run() {
   }
   const auto sampler = st_.sampling.make();
 
+  const std::string stage = "phase " + std::to_string(index_ + 1) + " groups";  // for on_progress
   WeightedMean mean(n);
   std::vector<Index> seeds;
   std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0, dropped = 0;
@@ -141,7 +141,7 @@ Points Phase::run() {
       std::atomic<std::size_t> done{seeds.size()};
       parallel_for(count, ctx_.threads, [&](std::size_t b) {
         results[b] = process(batch[begin + b]);
-        if (ctx_.on_progress) ctx_.on_progress(progress_name(), ++done, planned);
+        if (ctx_.on_progress) ctx_.on_progress(stage, ++done, planned);
       });
       for (std::size_t b = 0; b < count; ++b) {
         const GroupResult& g = results[b];
