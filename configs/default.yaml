@@ -16,6 +16,10 @@
 #  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
 #    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
 #    mech-holes-shark at 0.25–2%: −0.6 to −6%).
+#  - aggregation keeps eq. (7)'s quality weight. BM3D's variance weight (`quality: variance`,
+#    configs/ablations/aggregation_variance.yaml) is lower on fandisk (3 seeds at σ = 0.005/0.01/0.02:
+#    −15/−14/−7%) and on bunny at 1–2% (−8/−13%), but higher on coarse models (one seed at 0.1/0.5/1/2%:
+#    cow +84/+16/+6/+8%, elephant +156/+53/+6/+6%; mech-holes-shark at 0.5% +19%).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known

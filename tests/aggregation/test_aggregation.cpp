@@ -31,6 +31,21 @@ TEST_CASE("paper weights are non-negative and follow eqs. 6-7 and the density fa
   CHECK(PaperWeights(ref_only).weight(e) == 0.0);
 }
 
+TEST_CASE("variance weights are BM3D's: σ² over the estimate's noise variance", "[aggregation]") {
+  PaperWeights::Params p;
+  p.quality = "variance";
+  p.spatial = false;
+  p.density = false;
+  const PaperWeights w(p);
+  EstimateInfo e;
+  e.sigma = 0.1;
+  e.noise_variance = 0.0025;  // e.g. 25 of 100 coefficients kept: σ²/4
+  CHECK(w.weight(e) == Approx(4.0));
+  e.noise_variance = 0.0;  // nothing kept: large but finite
+  CHECK(std::isfinite(w.weight(e)));
+  CHECK(w.weight(e) > 1e5);
+}
+
 TEST_CASE("the weighted mean normalises each point's weights", "[aggregation]") {
   WeightedMean m(3);
   m.add(0, Vec3(1, 0, 0), 1.0);

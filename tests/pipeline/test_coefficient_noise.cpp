@@ -66,3 +66,36 @@ TEST_CASE("coefficient noise matches the empirical spread of white noise's coeff
   }
   for (int k = 0; k < 12; ++k) CHECK(std::sqrt(sum2(k) / draws) == Approx(predicted(2, k)).epsilon(0.05));
 }
+
+TEST_CASE("the estimate's noise variance matches the empirical variance of a shrunk white-noise function", "[pipeline]") {
+  const Points p = test::noisy(test::plane(150, 1.0, 5), 0.002, 6);
+  Eigen::Matrix3Xd pts(3, 150);
+  for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
+  SpectralSettings s;
+  s.eigenvectors = 12;
+  std::vector<Index> src(150);
+  for (Index i = 0; i < 150; ++i) src[i] = i;
+  const double sigma = 0.5;
+  Eigen::VectorXd gain(12);
+  gain << 1, 1, 1, 1, 0.8, 0.5, 0.5, 0.2, 0, 0, 0, 0;  // fixed gains: the estimate is linear in the noise
+  for (const bool mass : {false, true}) {
+    const SpectralBasis basis =
+        mass ? spectral_basis(BelkinLaplacian(BelkinLaplacian::Params{}).build(pts), s)
+             : spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+    const Eigen::Matrix3Xd coeff_sigma = coefficient_noise(basis, src, std::vector<std::size_t>(150, 0),
+                                                           {Mat3::Identity()}, Mat3::Identity(), sigma);
+    const double predicted = estimate_noise_variance(basis, gain, coeff_sigma.row(2).transpose());
+    Rng rng(11);
+    double sum2 = 0.0;
+    const int draws = 4000;
+    for (int t = 0; t < draws; ++t) {
+      Eigen::VectorXd e(150);
+      for (int i = 0; i < 150; ++i) e(i) = sigma * rng.normal();
+      sum2 += (basis.vectors * (gain.array() * basis.coefficients(e).array()).matrix()).squaredNorm() / 150.0;
+    }
+    CHECK(sum2 / draws == Approx(predicted).epsilon(0.05));
+    // Keeping every coefficient of an l2-orthonormal basis: K σ² / n.
+    if (!mass) CHECK(estimate_noise_variance(basis, Eigen::VectorXd::Ones(12), coeff_sigma.row(2).transpose()) ==
+                     Approx(12 * sigma * sigma / 150));
+  }
+}

@@ -14,6 +14,8 @@ double PaperWeights::weight(const EstimateInfo& e) const {
   }
   if (params_.quality == "normal") w *= std::clamp(e.quality_normal, 0.0, 1.0);
   if (params_.quality == "product") w *= std::clamp(e.quality_product, 0.0, 1.0);
+  if (params_.quality == "variance" && e.sigma > 0.0)
+    w *= e.sigma * e.sigma / std::max(e.noise_variance, 1e-6 * e.sigma * e.sigma);
   if (params_.density) w /= std::max(1.0, e.density);
   return w;
 }

@@ -36,4 +36,13 @@ Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector
   return out;
 }
 
+double estimate_noise_variance(const SpectralBasis& basis, const Eigen::VectorXd& gain,
+                               const Eigen::VectorXd& coefficient_sigma) {
+  PCSD_CHECK(gain.size() == basis.vectors.cols() && coefficient_sigma.size() == gain.size(),
+             "one gain and one noise level per eigenvector");
+  const Eigen::ArrayXd g2s2 = gain.array().square() * coefficient_sigma.array().square();
+  return (basis.vectors.colwise().squaredNorm().transpose().array() * g2s2).sum() /
+         static_cast<double>(basis.vectors.rows());
+}
+
 }  // namespace pcsd

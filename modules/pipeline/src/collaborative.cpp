@@ -308,6 +308,7 @@ GroupResult Phase::process(Index seed) const {
 
   Eigen::Matrix3Xd estimate(3, n);
   double quality[3] = {1, 1, 1};
+  double variance = 0.0;  // of the normal coordinate's estimate, averaged over the support
   if (st_.boundary.estimator == "linear" && on_boundary(group[0].points, seed)) {
     // Section 2.2, "Handling boundaries": a plane fit instead of the spectral estimator, whose basis is
     // unreliable there. Tangential coordinates are kept; the normal one is the fitted plane's height.
@@ -317,6 +318,7 @@ GroupResult Phase::process(Index seed) const {
     const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(Eigen::VectorXd(Fl.row(2).transpose()));
     estimate.topRows(2) = Fl.topRows(2);
     estimate.row(2) = (A * plane).transpose();
+    variance = 3.0 * data_.sigma * data_.sigma / static_cast<double>(n);  // 3 parameters: leverages sum to 3
   } else {
     try {
       const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
@@ -334,6 +336,10 @@ GroupResult Phase::process(Index seed) const {
         estimate.row(d) = f_hat.transpose();
         const double norm = f.norm();
         quality[d] = norm > 0.0 ? f_hat.norm() / norm : 1.0;  // eq. (7)
+        if (d == 2) {
+          const Eigen::VectorXd gain = (coeff.array() != 0.0).select(shrunk.array() / coeff.array(), 0.0);
+          variance = estimate_noise_variance(basis, gain, noise.row(d).transpose());
+        }
       }
     } catch (const Error&) {
       result.failed = true;
@@ -360,6 +366,7 @@ GroupResult Phase::process(Index seed) const {
   info.sigma = data_.sigma;
   info.quality_normal = quality[2];
   info.quality_product = quality[0] * quality[1] * quality[2];
+  info.noise_variance = variance;
   std::vector<RigidTransform> back(group.size());
   for (std::size_t j = 0; j < group.size(); ++j) back[j] = group[j].transform.inverse();
   for (Eigen::Index c = 0; c < n; ++c) {

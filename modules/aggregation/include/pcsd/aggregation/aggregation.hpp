@@ -9,6 +9,9 @@ struct EstimateInfo {
   double patch_radius = 0.0;        ///< r0, absolute units
   double quality_normal = 1.0;      ///< eq. (7): ‖S(f)‖ / ‖f‖ of the group's normal coordinate function
   double quality_product = 1.0;     ///< eq. (7) multiplied over the three coordinate functions
+  double noise_variance = 0.0;      ///< the group's normal-coordinate estimate: its noise variance per point,
+                                    ///< Σ_k ‖φ_k‖² g_k² σ_k² / n (g_k the shrinkage gain, σ_k the coefficient
+                                    ///< noise, n the support's size), as in BM3D's aggregation weight
   double density = 1.0;             ///< collaborative-patch points near the point (≥ 1)
   double member_distance = 0.0;     ///< eq. (1) distance of the member patch to the reference
   double sigma = 0.0;               ///< noise std, absolute units

@@ -24,8 +24,8 @@ class PaperWeights : public Aggregation {
       v("sigma_d", sigma_d, "σ_D as a multiple of the patch radius r0", positive());
       v("quality", quality,
         "eq. (7), ‖S(f)‖ / ‖f‖ of the group: of the `normal` coordinate function, the `product` over all "
-        "three, or `none`",
-        one_of({"normal", "product", "none"}));
+        "three; `variance`: σ² over the estimate's noise variance (BM3D's aggregation weight); or `none`",
+        one_of({"normal", "product", "variance", "none"}));
       v("density", density, "divide by the number of collaborative-patch points near the point");
       v("members", members, "`all`: every member's points receive estimates (the paper); `reference`: only "
         "the reference patch's", one_of({"all", "reference"}));

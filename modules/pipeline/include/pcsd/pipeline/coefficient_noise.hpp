@@ -19,4 +19,11 @@ Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector
                                    const std::vector<std::size_t>& member, const std::vector<Mat3>& rotation,
                                    const Mat3& E, double sigma);
 
+/// The noise variance of an estimate Φ (g ⊙ c) of one coordinate function, averaged over the basis's
+/// points: Σ_k ‖φ_k‖² g_k² σ_k² / n, from each coefficient's gain g_k (shrunk over noisy) and noise std σ_k
+/// (cross-covariances of the coefficients ignored). BM3D weighs each group's estimates by the inverse of
+/// this (its N_har for hard thresholding, Σ g_k² for Wiener filtering).
+double estimate_noise_variance(const SpectralBasis& basis, const Eigen::VectorXd& gain,
+                               const Eigen::VectorXd& coefficient_sigma);
+
 }  // namespace pcsd
