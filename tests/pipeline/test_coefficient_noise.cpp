@@ -10,6 +10,16 @@
 
 using namespace pcsd;
 
+namespace {
+/// 150 points of a slightly noisy unit plane, as the columns of a matrix (a collaborative patch).
+Eigen::Matrix3Xd noisy_plane_patch(std::uint64_t seed) {
+  const Points p = test::noisy(test::plane(150, 1.0, seed), 0.002, seed + 1);
+  Eigen::Matrix3Xd pts(3, 150);
+  for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
+  return pts;
+}
+}  // namespace
+
 TEST_CASE("coefficient noise: σ for distinct points, more where members repeat points", "[pipeline]") {
   const Points p = test::plane(100, 1.0, 1);
   std::vector<Index> idx(100);
@@ -44,9 +54,7 @@ TEST_CASE("coefficient noise: σ for distinct points, more where members repeat 
 }
 
 TEST_CASE("coefficient noise matches the empirical spread of white noise's coefficients in a mass basis", "[pipeline]") {
-  const Points p = test::noisy(test::plane(150, 1.0, 3), 0.002, 4);
-  Eigen::Matrix3Xd pts(3, 150);
-  for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
+  const Eigen::Matrix3Xd pts = noisy_plane_patch(3);
   SpectralSettings s;
   s.eigenvectors = 12;
   const SpectralBasis basis = spectral_basis(BelkinLaplacian(BelkinLaplacian::Params{}).build(pts), s);
@@ -68,9 +76,7 @@ TEST_CASE("coefficient noise matches the empirical spread of white noise's coeff
 }
 
 TEST_CASE("the estimate's noise variance matches the empirical variance of a shrunk white-noise function", "[pipeline]") {
-  const Points p = test::noisy(test::plane(150, 1.0, 5), 0.002, 6);
-  Eigen::Matrix3Xd pts(3, 150);
-  for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
+  const Eigen::Matrix3Xd pts = noisy_plane_patch(5);
   SpectralSettings s;
   s.eigenvectors = 12;
   std::vector<Index> src(150);
