@@ -184,6 +184,8 @@ TEST_CASE("malformed files give an InputError with file and position", "[io]") {
              Contains("ply-element-without-properties.ply"));
   CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/ply-two-vertex-elements.ply"),
              Contains("a second 'format' line"));
+  CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/off-face-count-overflow.off"),
+             Contains("expected 'n i1 … in'"));
 }
 
 TEST_CASE("writes are atomic: a failed write leaves no file", "[io]") {

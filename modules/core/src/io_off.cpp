@@ -65,7 +65,7 @@ RawGeometry read_off(const std::string& path, const std::string& bytes) {
     if (!next_tokens(lines, tok))
       fail_at_line(path, lines.line(), fmt::format("unexpected end of file: face {} of {}", f + 1, nf));
     std::size_t k = 0;
-    if (!parse_int(tok[0], k) || k < 3 || tok.size() < k + 1)
+    if (!parse_int(tok[0], k) || k < 3 || k > tok.size() - 1)  // not k + 1 > size: k = 2⁶⁴ − 1 wraps
       fail_at_line(path, lines.line(), "expected 'n i1 … in' with n ≥ 3 vertex indices");
     polygon.resize(k);
     for (std::size_t j = 0; j < k; ++j) {
