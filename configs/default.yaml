@@ -16,10 +16,13 @@
 #  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
 #    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
 #    mech-holes-shark at 0.25–2%: −0.6 to −6%).
-#  - aggregation keeps eq. (7)'s quality weight. BM3D's variance weight (`quality: variance`,
-#    configs/ablations/aggregation_variance.yaml) is lower on fandisk (3 seeds at σ = 0.005/0.01/0.02:
-#    −15/−14/−7%) and on bunny at 1–2% (−8/−13%), but higher on coarse models (one seed at 0.1/0.5/1/2%:
-#    cow +84/+16/+6/+8%, elephant +156/+53/+6/+6%; mech-holes-shark at 0.5% +19%).
+#  - each group's estimate is blended back towards the noisy coordinates by the SURE-optimal α
+#    (estimate.blend: sure), and estimates are weighted by BM3D's σ² over their noise variance instead of
+#    eq. (7)'s quality (aggregation.quality: variance). Together, against the paper's weights without the
+#    blend (fandisk 3 seeds at σ = 0.005/0.01/0.02: −17/−16/−10%; one seed at 0.1/0.5/1/2% of the size:
+#    cow −80/−28/−5/−2%, elephant −65/−23/−8/+7%, mech-holes-shark at 0.1/0.5/2% −81/−17/−6%). The blend
+#    is what keeps nearly clean coarse models from being smoothed away (cow at 0.1%: 5.4× the input's
+#    MSE before, 1.06× now); the variance weight alone was worse on them (cow +84% at 0.1%).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
@@ -42,8 +45,11 @@ similarity:
 laplacian:
   type: knn_graph
   eigenvectors: 30
+estimate:
+  blend: sure            # f + α(f̂ − f), α from Stein's unbiased risk estimate
 aggregation:
   type: paper
+  quality: variance      # BM3D's weight: σ² / the noise variance of the group's estimate
 phase1:
   shrinkage: {type: hard_threshold, lambda: 2.7}
 phase2:

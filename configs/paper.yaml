@@ -23,6 +23,8 @@ similarity:
 laplacian:
   type: knn_graph        # "nearest-neighbour graph-Laplacian"
   eigenvectors: 100      # "the first 100 eigenfunctions sufficed"
+estimate:
+  blend: none            # each group's shrunk estimate as it is
 aggregation:
   type: paper            # eq. (6) × eq. (7) × inverse density
   quality: normal

@@ -1,4 +1,4 @@
-# Ablation: aggregation without the shrinkage-quality weight of eq. (7).
+# Ablation: aggregation without a quality weight (neither eq. (7) nor the variance weight).
 extends: ../default.yaml
 aggregation:
   quality: none

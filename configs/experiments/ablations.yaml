@@ -20,7 +20,8 @@ ablations:
     - {name: aggregation_no_spatial, config: ../ablations/aggregation_no_spatial.yaml}
     - {name: aggregation_no_quality, config: ../ablations/aggregation_no_quality.yaml}
     - {name: aggregation_no_density, config: ../ablations/aggregation_no_density.yaml}
-    - {name: aggregation_variance, config: ../ablations/aggregation_variance.yaml}
+    - {name: aggregation_quality_paper, config: ../ablations/aggregation_quality_paper.yaml}
+    - {name: estimate_no_blend, config: ../ablations/estimate_no_blend.yaml}
     - {name: phases_1, set: {pipeline.phases: 1}}
     - {name: group_1, set: {similarity.max_group: 1}}
     - {name: group_4, set: {similarity.max_group: 4}}

@@ -8,7 +8,9 @@ using namespace pcsd;
 
 TEST_CASE("paper weights are non-negative and follow eqs. 6-7 and the density factor", "[aggregation]") {
   Rng rng(1);
-  const PaperWeights w(PaperWeights::Params{});
+  PaperWeights::Params paper;
+  paper.quality = "normal";
+  const PaperWeights w(paper);
   for (int i = 0; i < 1000; ++i) {
     EstimateInfo e;
     e.distance_to_centre = rng.uniform();
@@ -25,7 +27,7 @@ TEST_CASE("paper weights are non-negative and follow eqs. 6-7 and the density fa
   e.quality_normal = 0.8;
   e.density = 4;
   CHECK(w.weight(e) == Approx(std::exp(-0.01 / 0.01) * 0.8 / 4));  // σ_D = 0.5 r0 = 0.1
-  PaperWeights::Params ref_only;
+  PaperWeights::Params ref_only = paper;
   ref_only.members = "reference";
   e.in_reference = false;
   CHECK(PaperWeights(ref_only).weight(e) == 0.0);

@@ -8,6 +8,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace pcsd;
 
 namespace {
@@ -104,4 +107,57 @@ TEST_CASE("the estimate's noise variance matches the empirical variance of a shr
     if (!mass) CHECK(estimate_noise_variance(basis, Eigen::VectorXd::Ones(12), coeff_sigma.row(2).transpose()) ==
                      Approx(12 * sigma * sigma / 150));
   }
+}
+
+TEST_CASE("the estimate's noise trace is the covariance of the estimate with the noise (Stein's divergence term)", "[pipeline]") {
+  const Eigen::Matrix3Xd pts = noisy_plane_patch(7);
+  SpectralSettings s;
+  s.eigenvectors = 12;
+  const SpectralBasis basis = spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+  const double sigma = 0.5;
+  Eigen::VectorXd gain(12);
+  gain << 1, 1, 1, 0.9, 0.7, 0.5, 0.5, 0.3, 0.1, 0, 0, 0;
+  const Eigen::VectorXd coeff_sigma = Eigen::VectorXd::Constant(12, sigma);
+  Rng rng(13);
+  double sum = 0.0;
+  const int draws = 4000;
+  for (int t = 0; t < draws; ++t) {
+    Eigen::VectorXd e(150);
+    for (int i = 0; i < 150; ++i) e(i) = sigma * rng.normal();
+    sum += (basis.vectors * (gain.array() * basis.coefficients(e).array()).matrix()).dot(e);
+  }
+  CHECK(estimate_noise_trace(basis, gain, coeff_sigma) == Approx(sigma * sigma * gain.sum()));
+  CHECK(sum / draws == Approx(estimate_noise_trace(basis, gain, coeff_sigma)).epsilon(0.06));
+}
+
+TEST_CASE("the SURE blend keeps an unbiased estimate and pulls a biased one back as far as the oracle would", "[pipeline]") {
+  const Eigen::Matrix3Xd pts = noisy_plane_patch(9);
+  SpectralSettings s;
+  s.eigenvectors = 10;
+  const SpectralBasis basis = spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+  const double sigma = 0.01;
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(10);
+  const double trace_hc = estimate_noise_trace(basis, ones, Eigen::VectorXd::Constant(10, sigma));
+  Rng rng(17);
+  auto blend_of = [&](const Eigen::VectorXd& signal, double* oracle) {
+    Eigen::VectorXd f = signal;
+    for (int i = 0; i < 150; ++i) f(i) += sigma * rng.normal();
+    const Eigen::VectorXd f_hat = basis.vectors * basis.coefficients(f);  // the projection on 10 eigenvectors
+    const Eigen::VectorXd step = f_hat - f;
+    *oracle = std::clamp((signal - f).dot(step) / step.squaredNorm(), 0.0, 1.0);
+    return sure_blend(step.squaredNorm(), 150 * sigma * sigma, trace_hc);
+  };
+  double oracle = 0.0;
+  // A smooth signal the basis holds: the full estimate is kept.
+  const Eigen::VectorXd smooth = 0.05 * basis.vectors.col(1) + 0.03 * basis.vectors.col(4);
+  CHECK(blend_of(smooth, &oracle) > 0.8);
+  CHECK(oracle > 0.8);
+  // Fine detail of a few σ, which 10 eigenvectors cannot follow: most of the noisy function is kept.
+  Eigen::VectorXd detail(150);
+  for (int i = 0; i < 150; ++i) detail(i) = 3 * sigma * std::sin(40.0 * pts(0, i)) * std::cos(37.0 * pts(1, i));
+  const double alpha = blend_of(detail, &oracle);
+  CHECK(alpha < 0.4);
+  CHECK(alpha == Approx(oracle).margin(0.1));
+  CHECK(sure_blend(0.0, 1.0, 0.5) == 1.0);
+  CHECK(sure_blend(1.0, 0.5, 1.0) == 0.0);  // the estimate removed less noise than it added: none of it
 }

@@ -32,9 +32,11 @@ TEST_CASE("estimates that move a point implausibly far are dropped one by one an
   register_builtins();
   test::register_test_plugins();
   const Points noisy = test::noisy(test::sphere(1500, 1.0, 11), 0.02, 12);
-  // Every group through the spectral estimator (the linear boundary one does not shrink anything).
+  // Every group through the spectral estimator (the linear boundary one does not shrink anything), and
+  // no SURE blend, which would pull the wild estimates back to the noisy points before the check sees them.
   const std::vector<std::string> base{"noise.sigma=0.02", "pipeline.phases=1", "similarity.window=30",
-                                      "laplacian.eigenvectors=20", "boundary.estimator=spectral"};
+                                      "laplacian.eigenvectors=20", "boundary.estimator=spectral",
+                                      "estimate.blend=none"};
   auto run = [&](const std::string& factor, RunSummary& summary, Points& pilot) {
     std::vector<std::string> set = base;
     set.push_back("phase1.shrinkage={type: scale, factor: " + factor + "}");

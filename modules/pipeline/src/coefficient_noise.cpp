@@ -45,4 +45,18 @@ double estimate_noise_variance(const SpectralBasis& basis, const Eigen::VectorXd
          static_cast<double>(basis.vectors.rows());
 }
 
+double estimate_noise_trace(const SpectralBasis& basis, const Eigen::VectorXd& gain,
+                            const Eigen::VectorXd& coefficient_sigma) {
+  PCSD_CHECK(gain.size() == basis.vectors.cols() && coefficient_sigma.size() == gain.size(),
+             "one gain and one noise level per eigenvector");
+  return (basis.vectors.colwise().squaredNorm().transpose().array() * gain.array() *
+          coefficient_sigma.array().square())
+      .sum();
+}
+
+double sure_blend(double residual_sq, double trace_c, double trace_hc) {
+  if (!(residual_sq > 0.0)) return 1.0;
+  return std::clamp((trace_c - trace_hc) / residual_sq, 0.0, 1.0);
+}
+
 }  // namespace pcsd

@@ -309,6 +309,12 @@ GroupResult Phase::process(Index seed) const {
   Eigen::Matrix3Xd estimate(3, n);
   double quality[3] = {1, 1, 1};
   double variance = 0.0;  // of the normal coordinate's estimate, averaged over the support
+  const bool blend = st_.estimate.blend == "sure";
+  const double s2 = data_.sigma * data_.sigma, nd = static_cast<double>(n);
+  // Noise variance of f + α(f̂ − f) per point: (1 − α)²σ² + 2α(1 − α) tr(HC)/n + α² var(f̂).
+  auto blended_variance = [&](double alpha, double trace_hc, double var_hat) {
+    return (1 - alpha) * (1 - alpha) * s2 + 2 * alpha * (1 - alpha) * trace_hc / nd + alpha * alpha * var_hat;
+  };
   if (st_.boundary.estimator == "linear" && on_boundary(group[0].points, seed)) {
     // Section 2.2, "Handling boundaries": a plane fit instead of the spectral estimator, whose basis is
     // unreliable there. Tangential coordinates are kept; the normal one is the fitted plane's height.
@@ -318,7 +324,13 @@ GroupResult Phase::process(Index seed) const {
     const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(Eigen::VectorXd(Fl.row(2).transpose()));
     estimate.topRows(2) = Fl.topRows(2);
     estimate.row(2) = (A * plane).transpose();
-    variance = 3.0 * data_.sigma * data_.sigma / static_cast<double>(n);  // 3 parameters: leverages sum to 3
+    // 3 parameters: tr H = 3 (the leverages' sum), and var(f̂) = 3σ²/n on average.
+    variance = 3.0 * s2 / static_cast<double>(n);
+    if (blend) {
+      const double alpha = sure_blend((Fl.row(2) - estimate.row(2)).squaredNorm(), nd * s2, 3.0 * s2);
+      estimate.row(2) = Fl.row(2) + alpha * (estimate.row(2) - Fl.row(2));
+      variance = blended_variance(alpha, 3.0 * s2, variance);
+    }
   } else {
     try {
       const SpectralBasis basis = spectral_basis(laplacian_->build(Gl), st_.laplacian.common);
@@ -332,14 +344,19 @@ GroupResult Phase::process(Index seed) const {
         if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
         const Eigen::VectorXd shrunk =
             shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, noise.row(d).transpose());
-        const Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
+        Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
+        const Eigen::VectorXd gain = (coeff.array() != 0.0).select(shrunk.array() / coeff.array(), 0.0);
+        const Eigen::VectorXd coeff_sigma = noise.row(d).transpose();
+        if (d == 2) variance = estimate_noise_variance(basis, gain, coeff_sigma);
+        if (blend) {
+          const double trace_hc = estimate_noise_trace(basis, gain, coeff_sigma);
+          const double alpha = sure_blend((f - f_hat).squaredNorm(), nd * s2, trace_hc);
+          f_hat = f + alpha * (f_hat - f);
+          if (d == 2) variance = blended_variance(alpha, trace_hc, variance);
+        }
         estimate.row(d) = f_hat.transpose();
         const double norm = f.norm();
         quality[d] = norm > 0.0 ? f_hat.norm() / norm : 1.0;  // eq. (7)
-        if (d == 2) {
-          const Eigen::VectorXd gain = (coeff.array() != 0.0).select(shrunk.array() / coeff.array(), 0.0);
-          variance = estimate_noise_variance(basis, gain, noise.row(d).transpose());
-        }
       }
     } catch (const Error&) {
       result.failed = true;

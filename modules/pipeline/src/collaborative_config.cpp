@@ -14,6 +14,7 @@ void for_each_shared(PhaseStages& s, F&& f) {
   f("similarity", s.similarity);
   f("support", s.support);
   f("boundary", s.boundary);
+  f("estimate", s.estimate);
   f("laplacian", s.laplacian);
   f("aggregation", s.aggregation);
 }
@@ -23,7 +24,9 @@ std::string default_type(const T& field) {
   if constexpr (std::is_same_v<T, StageSpec<SeedSampler>> || std::is_same_v<T, StageSpec<Aggregation>> ||
                 std::is_same_v<T, StageSpec<SupportEstimator>>)
     return field.type;
-  else if constexpr (std::is_same_v<T, PatchSettings> || std::is_same_v<T, BoundarySettings>) return {};
+  else if constexpr (std::is_same_v<T, PatchSettings> || std::is_same_v<T, BoundarySettings> ||
+                     std::is_same_v<T, EstimateSettings>)
+    return {};
   else return field.stage.type;
 }
 

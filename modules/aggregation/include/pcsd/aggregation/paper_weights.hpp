@@ -14,7 +14,7 @@ class PaperWeights : public Aggregation {
   struct Params {
     bool spatial = true;
     double sigma_d = 0.5;
-    std::string quality = "normal";
+    std::string quality = "variance";
     bool density = true;
     std::string members = "all";
     template <class V>

@@ -26,4 +26,16 @@ Eigen::Matrix3Xd coefficient_noise(const SpectralBasis& basis, const std::vector
 double estimate_noise_variance(const SpectralBasis& basis, const Eigen::VectorXd& gain,
                                const Eigen::VectorXd& coefficient_sigma);
 
+/// tr(H C) for the same estimate f̂ = H f, C the noise covariance of f: Σ_k g_k ‖φ_k‖² σ_k² (exact for an
+/// l2-orthonormal basis, where σ_k² = φ_kᵀ C φ_k; an approximation in a mass basis). It is σ² times the
+/// estimate's degrees of freedom, the divergence term of Stein's unbiased risk estimate.
+double estimate_noise_trace(const SpectralBasis& basis, const Eigen::VectorXd& gain,
+                            const Eigen::VectorXd& coefficient_sigma);
+
+/// The α ∈ [0, 1] that minimises Stein's unbiased risk estimate of f + α(f̂ − f), for f̂ = H f linear in
+/// the noisy f with noise covariance C: SURE(α) = α²‖f − f̂‖² − tr C + 2[(1 − α) tr C + α tr(HC)] is least at
+/// α = (tr C − tr HC) / ‖f − f̂‖². A residual no larger than the noise the estimate removed gives α = 1;
+/// a residual that also holds shape the basis could not follow (bias) gives less.
+double sure_blend(double residual_sq, double trace_c, double trace_hc);
+
 }  // namespace pcsd

@@ -6,7 +6,7 @@
 /// YAML: its sections sit at the root of a run config (or inside `pilot:` when it is itself a pilot):
 ///   pipeline:    {phases}
 ///   pilot:       {type: <denoiser>, …}
-///   sampling, patch, similarity, support, boundary, laplacian, aggregation:  shared by both phases
+///   sampling, patch, similarity, support, boundary, estimate, laplacian, aggregation:  shared by both phases
 ///   phase1:, phase2:  per-phase `shrinkage` (defaults hard_threshold / wiener) and overrides of any
 ///                     shared section (merged key by key; a different `type:` replaces the section)
 #include "pcsd/aggregation/aggregation.hpp"
@@ -85,6 +85,19 @@ struct BoundarySettings {
   }
 };
 
+/// What a group's estimate is before aggregation.
+struct EstimateSettings {
+  std::string blend = "sure";
+  template <class V>
+  void visit(V& v) {
+    v("blend", blend,
+      "`sure`: each group's estimate f̂ of each coordinate is pulled back towards the noisy f, to "
+      "f + α(f̂ − f) with the α ∈ [0, 1] that minimises Stein's unbiased risk estimate, so that groups whose "
+      "basis cannot follow the shape (coarse models, low noise) do not smooth it away; `none`: f̂ as is",
+      config::one_of({"none", "sure"}));
+  }
+};
+
 /// Everything one phase uses.
 struct PhaseStages {
   StageSpec<SeedSampler> sampling{"fps"};
@@ -92,6 +105,7 @@ struct PhaseStages {
   StageWith<GroupSettings, PatchMatcher> similarity{"quadratic_distance"};
   StageSpec<SupportEstimator> support{"all"};
   BoundarySettings boundary;
+  EstimateSettings estimate;
   StageWith<SpectralSettings, Laplacian> laplacian{"knn_graph"};
   StageSpec<Aggregation> aggregation{"paper"};
   StageSpec<Shrinkage> shrinkage;
