@@ -21,6 +21,29 @@ Eigen::Matrix3Xd noisy_plane_patch(std::uint64_t seed) {
   for (int i = 0; i < 150; ++i) pts.col(i) = p[static_cast<std::size_t>(i)];
   return pts;
 }
+
+/// The first K eigenvectors of the kNN-graph Laplacian of noisy_plane_patch(seed) (an l2-orthonormal basis).
+SpectralBasis knn_plane_basis(std::uint64_t seed, int K) {
+  SpectralSettings s;
+  s.eigenvectors = K;
+  return spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(noisy_plane_patch(seed)), s);
+}
+
+/// The mean of stat(f̂, e) over 4000 draws of white noise e of std σ, f̂ = Φ (g ⊙ coefficients(e)).
+template <class Stat>
+double mean_over_white_noise(const SpectralBasis& basis, const Eigen::VectorXd& gain, double sigma,
+                             std::uint64_t seed, Stat stat) {
+  Rng rng(seed);
+  const Eigen::Index n = basis.vectors.rows();
+  double sum = 0.0;
+  const int draws = 4000;
+  for (int t = 0; t < draws; ++t) {
+    Eigen::VectorXd e(n);
+    for (Eigen::Index i = 0; i < n; ++i) e(i) = sigma * rng.normal();
+    sum += stat(Eigen::VectorXd(basis.vectors * (gain.array() * basis.coefficients(e).array()).matrix()), e);
+  }
+  return sum / draws;
+}
 }  // namespace
 
 TEST_CASE("coefficient noise: σ for distinct points, more where members repeat points", "[pipeline]") {
@@ -94,15 +117,9 @@ TEST_CASE("the estimate's noise variance matches the empirical variance of a shr
     const Eigen::Matrix3Xd coeff_sigma = coefficient_noise(basis, src, std::vector<std::size_t>(150, 0),
                                                            {Mat3::Identity()}, Mat3::Identity(), sigma);
     const double predicted = estimate_noise_variance(basis, gain, coeff_sigma.row(2).transpose());
-    Rng rng(11);
-    double sum2 = 0.0;
-    const int draws = 4000;
-    for (int t = 0; t < draws; ++t) {
-      Eigen::VectorXd e(150);
-      for (int i = 0; i < 150; ++i) e(i) = sigma * rng.normal();
-      sum2 += (basis.vectors * (gain.array() * basis.coefficients(e).array()).matrix()).squaredNorm() / 150.0;
-    }
-    CHECK(sum2 / draws == Approx(predicted).epsilon(0.05));
+    const double empirical = mean_over_white_noise(
+        basis, gain, sigma, 11, [](const Eigen::VectorXd& f_hat, const Eigen::VectorXd&) { return f_hat.squaredNorm() / 150.0; });
+    CHECK(empirical == Approx(predicted).epsilon(0.05));
     // Keeping every coefficient of an l2-orthonormal basis: K σ² / n.
     if (!mass) CHECK(estimate_noise_variance(basis, Eigen::VectorXd::Ones(12), coeff_sigma.row(2).transpose()) ==
                      Approx(12 * sigma * sigma / 150));
@@ -110,31 +127,20 @@ TEST_CASE("the estimate's noise variance matches the empirical variance of a shr
 }
 
 TEST_CASE("the estimate's noise trace is the covariance of the estimate with the noise (Stein's divergence term)", "[pipeline]") {
-  const Eigen::Matrix3Xd pts = noisy_plane_patch(7);
-  SpectralSettings s;
-  s.eigenvectors = 12;
-  const SpectralBasis basis = spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+  const SpectralBasis basis = knn_plane_basis(7, 12);
   const double sigma = 0.5;
   Eigen::VectorXd gain(12);
   gain << 1, 1, 1, 0.9, 0.7, 0.5, 0.5, 0.3, 0.1, 0, 0, 0;
   const Eigen::VectorXd coeff_sigma = Eigen::VectorXd::Constant(12, sigma);
-  Rng rng(13);
-  double sum = 0.0;
-  const int draws = 4000;
-  for (int t = 0; t < draws; ++t) {
-    Eigen::VectorXd e(150);
-    for (int i = 0; i < 150; ++i) e(i) = sigma * rng.normal();
-    sum += (basis.vectors * (gain.array() * basis.coefficients(e).array()).matrix()).dot(e);
-  }
+  const double empirical = mean_over_white_noise(
+      basis, gain, sigma, 13, [](const Eigen::VectorXd& f_hat, const Eigen::VectorXd& e) { return f_hat.dot(e); });
   CHECK(estimate_noise_trace(basis, gain, coeff_sigma) == Approx(sigma * sigma * gain.sum()));
-  CHECK(sum / draws == Approx(estimate_noise_trace(basis, gain, coeff_sigma)).epsilon(0.06));
+  CHECK(empirical == Approx(estimate_noise_trace(basis, gain, coeff_sigma)).epsilon(0.06));
 }
 
 TEST_CASE("the SURE blend keeps an unbiased estimate and pulls a biased one back as far as the oracle would", "[pipeline]") {
-  const Eigen::Matrix3Xd pts = noisy_plane_patch(9);
-  SpectralSettings s;
-  s.eigenvectors = 10;
-  const SpectralBasis basis = spectral_basis(KnnGraphLaplacian(KnnGraphLaplacian::Params{}).build(pts), s);
+  const Eigen::Matrix3Xd pts = noisy_plane_patch(9);  // the basis's points
+  const SpectralBasis basis = knn_plane_basis(9, 10);
   const double sigma = 0.01;
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(10);
   const double trace_hc = estimate_noise_trace(basis, ones, Eigen::VectorXd::Constant(10, sigma));

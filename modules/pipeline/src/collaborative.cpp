@@ -325,7 +325,7 @@ GroupResult Phase::process(Index seed) const {
     estimate.topRows(2) = Fl.topRows(2);
     estimate.row(2) = (A * plane).transpose();
     // 3 parameters: tr H = 3 (the leverages' sum), and var(f̂) = 3σ²/n on average.
-    variance = 3.0 * s2 / static_cast<double>(n);
+    variance = 3.0 * s2 / nd;
     if (blend) {
       const double alpha = sure_blend((Fl.row(2) - estimate.row(2)).squaredNorm(), nd * s2, 3.0 * s2);
       estimate.row(2) = Fl.row(2) + alpha * (estimate.row(2) - Fl.row(2));
@@ -342,11 +342,10 @@ GroupResult Phase::process(Index seed) const {
         const Eigen::VectorXd coeff = basis.coefficients(f);
         Eigen::VectorXd oracle_coeff;
         if (data_.oracle) oracle_coeff = basis.coefficients(Ol.row(d).transpose());
-        const Eigen::VectorXd shrunk =
-            shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, noise.row(d).transpose());
+        const Eigen::VectorXd coeff_sigma = noise.row(d).transpose();
+        const Eigen::VectorXd shrunk = shrinkage_->apply(coeff, data_.oracle ? &oracle_coeff : nullptr, coeff_sigma);
         Eigen::VectorXd f_hat = basis.vectors * shrunk;  // eq. (4)
         const Eigen::VectorXd gain = (coeff.array() != 0.0).select(shrunk.array() / coeff.array(), 0.0);
-        const Eigen::VectorXd coeff_sigma = noise.row(d).transpose();
         if (d == 2) variance = estimate_noise_variance(basis, gain, coeff_sigma);
         if (blend) {
           const double trace_hc = estimate_noise_trace(basis, gain, coeff_sigma);
