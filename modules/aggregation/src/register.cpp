@@ -6,7 +6,7 @@
 namespace pcsd {
 
 void register_aggregations() {
-  registry<Aggregation>().add<PaperWeights>("paper", "eq. (6) × eq. (7) × inverse density, each switchable");
+  registry<Aggregation>().add<PaperWeights>("paper", "eq. (6) × a quality weight (BM3D's inverse noise variance, or eq. (7)) × inverse density, each switchable");
 }
 
 }  // namespace pcsd

@@ -1,7 +1,8 @@
 #pragma once
 /// The paper's aggregation weight (Section 2.2, "Averaging estimators"): the product of a Gaussian of
-/// the distance to the member patch's centre (eq. 6), the shrinkage quality (eq. 7) and the inverse
-/// local density in the collaborative patch; each factor can be switched off.
+/// the distance to the member patch's centre (eq. 6), a quality factor — the shrinkage quality of eq. (7),
+/// or BM3D's σ² over the estimate's noise variance — and the inverse local density in the collaborative
+/// patch; each factor can be switched off.
 #include "pcsd/aggregation/aggregation.hpp"
 #include "pcsd/core/config.hpp"
 
