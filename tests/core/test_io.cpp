@@ -186,6 +186,8 @@ TEST_CASE("malformed files give an InputError with file and position", "[io]") {
              Contains("a second 'format' line"));
   CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/off-face-count-overflow.off"),
              Contains("expected 'n i1 … in'"));
+  CHECK_THAT(error_reading(std::string(PCSD_SOURCE_DIR) + "/tests/fuzz/crashes/ply-float-index-out-of-range.ply"),
+             Contains("bad vertex index 1.0"));
 }
 
 TEST_CASE("writes are atomic: a failed write leaves no file", "[io]") {

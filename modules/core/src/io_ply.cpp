@@ -265,7 +265,10 @@ RawGeometry read_ply(const std::string& path, const std::string& bytes) {
         if (keep) polygon.clear();
         for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {
           const double v = body.value(prop.type);
-          if (keep) polygon.push_back(static_cast<std::int64_t>(v));
+          if (!keep) continue;
+          // Cast only what an int64 holds: a float-typed index of 1e30 or NaN is UB to convert (fuzz_ply).
+          if (!(v >= 0 && v < 4294967295.0)) body.fail(fmt::format("bad vertex index {}", v));
+          polygon.push_back(static_cast<std::int64_t>(v));
         }
       }
       if (is_vertex) {
