@@ -95,3 +95,19 @@ TEST_CASE("robust MLS ignores neighbours far off the surface that plain MLS foll
     CHECK(run_mls(cloud, 0.0, robust) == run_mls(cloud, 0.0, least_squares));
   }
 }
+
+TEST_CASE("robust MLS does not cut a coarse model's shape away when σ is below its misfit", "[baselines][mls][data]") {
+  // cow.off's 2904 vertices with 0.1% noise: the shape departs from a quadric over the fit's window by
+  // more than σ, and a cut at 3σ alone left a few neighbours per fit (3.3× the input's MSE; 11× at σ/2).
+  const Mesh cow = io::read_mesh(test::data_file("meshes/cow.off"));
+  const double sigma = 0.001 * BoundingBox::of(cow.vertices).largest_side();
+  const Points noisy = add_gaussian_noise(cow.vertices, sigma, 1);
+  MlsDenoiser::Params pilot;  // as the pcsd pilot runs it: radius by σ and spacing
+  pilot.radius_units = "auto";
+  const double before = evaluate(noisy, cow).mse;
+  for (double given : {sigma, 0.5 * sigma}) {
+    const double after = evaluate(run_mls(noisy, given, pilot), cow).mse;
+    INFO("sigma given " << given << ": " << before << " -> " << after);
+    CHECK(after < 2.0 * before);
+  }
+}

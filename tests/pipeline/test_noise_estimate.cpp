@@ -34,3 +34,21 @@ TEST_CASE("the noise estimate stays within 25% on a densely sampled model where 
   INFO("sigma " << sigma << " estimate " << estimate);
   CHECK(estimate == Approx(sigma).epsilon(0.25));
 }
+
+TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-shark at Table 1's three levels", "[noise][data]") {
+  // Table 1's σ on fandisk (three noise seeds), the same relative levels (0.5, 1, 2% of the largest side)
+  // on two other CGAL models. Mesh vertices, as the harness uses them.
+  for (const char* name : {"fandisk", "bunny00", "mech-holes-shark"}) {
+    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
+    const double side = std::string(name) == "fandisk" ? 1.0 : BoundingBox::of(mesh.vertices).largest_side();
+    for (double level : {0.005, 0.01, 0.02})
+      for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const double sigma = level * side;
+        const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
+        const KdTree tree(noisy);
+        const double estimate = estimate_noise_sigma(noisy, tree, 2);
+        INFO(name << " sigma " << sigma << " seed " << seed << " estimate " << estimate);
+        CHECK(estimate == Approx(sigma).epsilon(0.2));
+      }
+  }
+}

@@ -47,7 +47,13 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
         }
         if (p.robust > 0.0 && sigma > 0.0) {
           constexpr int kReweightings = 3;
-          const double cut = p.robust * sigma;
+          // The cut is robust × σ, unless the first fit's own residual scale is over twice σ: then the
+          // shape departs from a quadric by more than the noise (a coarse model, or a σ given below the
+          // misfit), and a cut at a few σ discards most of the neighbourhood and leaves a degenerate fit
+          // (cow at 0.1% noise with σ given: the pilot 11× the input's MSE).
+          std::vector<double> r(idx.size());
+          for (std::size_t j = 0; j < idx.size(); ++j) r[j] = std::abs(fit.residual(points[idx[j]]));
+          const double cut = p.robust * std::max(sigma, 0.5 * 1.4826 * median(std::move(r)));
           std::vector<double> rw(w.size());
           for (int it = 0; it < kReweightings; ++it) {
             for (std::size_t j = 0; j < idx.size(); ++j) {

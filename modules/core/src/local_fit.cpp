@@ -217,21 +217,34 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     return 1.4826 * median(std::move(r));
   };
   // The smallest radius on a geometric ladder that is wide compared with the σ it measures: smaller
-  // ones follow the noise (underestimate), larger ones add shape misfit (overestimate).
+  // ones follow the noise (underestimate), larger ones add shape misfit (overestimate). Between the
+  // last narrow rung and the first wide one, σ is read where R = kWidthPerSigma·σ(R) (log-linear in
+  // R): stopping on whole rungs made the estimate jump by a rung's misfit when the width test was
+  // marginal (fandisk σ = 0.02: +5% or +22% by noise seed).
   double R = 1.5 * spacing;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
   double sigma = residual_scale(R);
+  double narrow_R = 0.0, narrow_sigma = 0.0;  // the last rung that was not wide
+  auto at_width = [&]() {
+    if (!(narrow_R > 0.0) || !(narrow_sigma > 0.0) || !(sigma > 0.0)) return sigma;
+    // g(t) = log R − log(kWidthPerSigma σ) at t = log R: negative on the narrow rung, ≥ 0 on the wide one.
+    const double g0 = std::log(narrow_R / (kWidthPerSigma * narrow_sigma));
+    const double g1 = std::log(R / (kWidthPerSigma * sigma));
+    const double u = g1 - g0 > 0.0 ? std::clamp(-g0 / (g1 - g0), 0.0, 1.0) : 1.0;
+    return narrow_sigma * std::pow(sigma / narrow_sigma, u);
+  };
   for (int step = 1; step < 16; ++step) {
     const bool wide = R >= kWidthPerSigma * sigma;
-    if (wide && sigma < 0.2 * R) break;
+    if (wide && sigma < 0.2 * R) return at_width();
     // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise, and the
     // truncated scale grows with R as fast as R itself (σ̂ ∝ R) while still passing the width test.
     // A true noise scale stays put on the next rung.
     const double next = residual_scale(R * kGrowth);
-    if (wide && next < 1.3 * sigma) break;
+    if (wide && next < 1.3 * sigma) return at_width();
+    if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
     sigma = next;
   }
-  return sigma;
+    return sigma;
 }
 
 }  // namespace pcsd

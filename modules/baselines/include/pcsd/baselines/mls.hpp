@@ -34,7 +34,8 @@ class MlsDenoiser : public Denoiser {
       v("iterations", iterations, "times the projection is repeated on its own output", between(1, 100));
       v("robust", robust,
         "if > 0 (and σ is known): the fit is reweighted by Tukey's biweight of each neighbour's residual, cut off at "
-        "robust × σ, so points across a crease stop bending the surface; 0: plain least squares",
+        "robust × σ (× half the first fit's residual scale where that exceeds σ), so points across a crease stop "
+        "bending the surface; 0: plain least squares",
         at_least(0.0));
     }
   };
