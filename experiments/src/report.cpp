@@ -101,6 +101,34 @@ const Configuration* configuration_of(const Plan& plan, const Stats& s) {
   return nullptr;
 }
 
+/// What the seeds say about a swap against the base: the same noisy cloud per seed, so the signs of the
+/// paired differences show whether a change is real or within the seed-to-seed spread.
+std::string paired_verdict(const std::vector<Row>& rows, const std::string& model, const std::string& kind, double level,
+                           const std::string& swap, const std::vector<std::uint64_t>& seeds) {
+  auto row = [&](std::uint64_t seed, const std::string& method) -> const Row* {
+    const std::string key = Row::key_of(model, kind, level, seed, method, "ablation", "");
+    for (const Row& r : rows)
+      if (r.key() == key) return &r;
+    return nullptr;
+  };
+  int worse = 0, better = 0, n = 0;
+  for (std::uint64_t seed : seeds) {
+    const Row* s = row(seed, swap);
+    const Row* b = row(seed, "base");
+    if (!s || !b || !(s->errors.points > 0 && b->errors.points > 0)) continue;
+    ++n;
+    // Differences under 0.5% are last-bit noise of a chaotic pipeline, not a finding.
+    if (s->errors.mse > 1.005 * b->errors.mse) ++worse;
+    else if (s->errors.mse < b->errors.mse / 1.005) ++better;
+  }
+  if (n == 0) return "";
+  const std::string all = n > 1 ? fmt::format("on all {} seeds", n) : "on its one seed";
+  if (worse == n) return "the base's choice pays: the swap is worse " + all;
+  if (better == n) return "the swap beats the base " + all;
+  if (worse + better == 0) return "no effect: within 0.5% of the base " + all;
+  return fmt::format("no consistent effect: worse on {}, better on {} of {} seeds", worse, better, n);
+}
+
 }  // namespace
 
 void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, const std::vector<Row>& rows,
@@ -212,18 +240,27 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
       }
       if (!grids.empty()) md += "\nGrid search (lowest mean MSE over seeds, per level):\n\n" + grids;
       if (!spec.ablations.base.empty()) {
-        md += "\nAblations (each row changes one stage of the base):\n\n" + head + " ΔMSE vs base |\n" + rule + "---|\n";
-        std::vector<std::string> swaps{"base"};
-        for (const MethodSpec& s : spec.ablations.swaps) swaps.push_back(s.name);
-        for (const std::string& name : swaps) {
-          std::string l = "| " + name + " |", delta;
+        md += "\nAblations (each row changes one stage of the base; the last column compares each noise seed's "
+              "MSE with the base's on the same noisy cloud):\n\n" +
+              head + " ΔMSE vs base | what it shows |\n" + rule + "---|---|\n";
+        std::vector<const MethodSpec*> swaps{nullptr};
+        for (const MethodSpec& s : spec.ablations.swaps) swaps.push_back(&s);
+        for (const MethodSpec* swap : swaps) {
+          const std::string name = swap ? swap->name : "base";
+          std::string l = "| " + name + " |", delta, shows = swap ? swap->note : "the configuration every row changes";
           for (double level : spec.noise.levels) {
             const Stats* s = find(all, model.spec.name, kind, level, name, "ablation");
             const Stats* b = find(all, model.spec.name, kind, level, "base", "ablation");
             l += " " + cell(s) + " |";
-            if (s && b && b->mse > 0) delta += fmt::format(" {:+.0f}%", 100.0 * (s->mse / b->mse - 1.0));
+            if (!(s && b && b->mse > 0)) continue;
+            delta += fmt::format(" {:+.0f}%", 100.0 * (s->mse / b->mse - 1.0));
+            if (!swap) continue;
+            const std::string verdict = paired_verdict(rows, model.spec.name, kind, level, name, spec.seeds);
+            if (!verdict.empty())
+              shows += fmt::format("{}{}{}", shows.empty() ? "" : " — ",
+                                   spec.noise.levels.size() > 1 ? fmt::format("σ={}: ", level) : "", verdict);
           }
-          md += l + delta + " |\n";
+          md += l + delta + " | " + shows + " |\n";
         }
       }
       md += "\n";

@@ -25,7 +25,7 @@ TEST_CASE("an experiment runs, tunes per level, reports, and resumes without red
                               "}\nnoise: {kinds: [gaussian], levels: [0.005, 0.01], units: relative}\nseeds: [1, 2]\n"
                               "methods:\n  - {name: mls, set: {method: mls}, grid: {mls.radius: [2.0, 4.5]}}\n"
                               "ablations:\n  base: " + std::string(PCSD_SOURCE_DIR) + "/configs/mls.yaml\n"
-                              "  swaps:\n    - {name: order1, set: {mls.order: 1}}\n"
+                              "  swaps:\n    - {name: order1, set: {mls.order: 1}, note: plane fits}\n"
                               "published:\n  - {name: \"book, made up\", values: {0.01: [1e-5, 2e-6]}}\n");
   experiments::ExperimentOptions options;
   options.output = dir.file("out");
@@ -42,6 +42,8 @@ TEST_CASE("an experiment runs, tunes per level, reports, and resumes without red
   CHECK_THAT(md, Catch::Contains("| book, made up (published) |"));
   CHECK_THAT(md, Catch::Contains("chosen: σ=0.005 → `mls.radius="));
   CHECK_THAT(md, Catch::Contains("| order1 |"));
+  // The note, then per level what the paired seeds showed.
+  CHECK_THAT(md, Catch::Contains("| plane fits — σ=0.005: ") && Catch::Contains(" seeds"));
   CHECK(std::filesystem::exists(dir.file("out/summary.csv")));
   CHECK(std::filesystem::exists(dir.file("out/configs/mls.yaml")));
   CHECK(std::filesystem::exists(dir.file("out/outputs/elephant__gaussian__0.01__mls.txt")));

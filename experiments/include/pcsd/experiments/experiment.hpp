@@ -48,9 +48,11 @@ struct MethodSpec {
   std::string config;  ///< a config file (relative to the experiment file); empty = built-in defaults
   config::Raw set;     ///< {key.path: value} applied on top
   config::Raw grid;    ///< {key.path: [values]}: every combination is run; the best per level is "tuned"
+  std::string note;    ///< what the row tests, one sentence (shown in the ablation table)
   template <class V>
   void visit(V& v) {
     v("name", name, "label");
+    v("note", note, "what this row tests, one sentence; the ablation table adds what the seeds showed");
     v("config", config, "config file, relative to the experiment file");
     v("set", set, "{key.path: value} assignments applied to it");
     v("grid", grid, "{key.path: [values, …]}: a grid searched per noise level for the lowest mean MSE over seeds");
