@@ -23,6 +23,11 @@
 #    cow −80/−28/−5/−2%, elephant −65/−23/−8/+7%, mech-holes-shark at 0.1/0.5/2% −81/−17/−6%). The blend
 #    is what keeps nearly clean coarse models from being smoothed away (cow at 0.1%: 5.4× the input's
 #    MSE before, 1.06× now); the variance weight alone was worse on them (cow +84% at 0.1%).
+#  - patches in sparse regions are grown to their 16 nearest points (patch.sparse: grow) instead of being
+#    skipped, which left their points at the pilot's position (one seed at 0.1/0.5/1/2% of the size:
+#    camel −28/−31/−9/−4%, bull −12/−18/−13/−11%, cow −6/−11/−15/−9%, elephant −3/−11/−8/−2%,
+#    bunny −23/−12/−9/−16%, mech-holes-shark −6/−17/−10/−3%; fandisk, 3 seeds at σ = 0.005/0.01/0.02:
+#    −1/−1/−8%).
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
@@ -35,6 +40,8 @@ sampling:
   coverage: 3
 patch:
   radius: 2.5            # r0 of eq. (8), × the point spacing
+  sparse: grow           # where r0 holds fewer than min_points points, the patch is its min_points nearest
+  min_points: 16
 similarity:
   type: quadratic_distance
   init: pca

@@ -13,6 +13,8 @@ sampling:
   count: 400             # P = 400 collaborative groups
 patch:
   radius: 2.5            # r0 (unstated), × the point spacing
+  sparse: skip           # a fixed r0: smaller patches are not used
+  min_points: 8
 similarity:
   type: quadratic_distance   # eq. (1) with the quadratic distance approximant [PH03, MGPG04]
   init: mean             # "initialized by aligning the means of the two patches"

@@ -1,6 +1,6 @@
 name: noise_sweep
 description: >
-  Default configs across CGAL sample models, CAD and organic, at noise from 0.25% to 4% of each model's
+  Default configs across CGAL sample models, CAD and organic, at noise from 0.1% (nearly clean) to 4% of each model's
   largest bounding-box side (one noise seed).
 models:
   - {mesh: ../../data/meshes/fandisk.off}
@@ -9,7 +9,9 @@ models:
   - {mesh: ../../data/meshes/elephant.off}
   - {mesh: ../../data/meshes/bull.off}
   - {mesh: ../../data/meshes/cow.off}
-noise: {kinds: [gaussian], levels: [0.0025, 0.005, 0.01, 0.02, 0.04], units: relative}
+  - {mesh: ../../data/meshes/camel.off}
+  - {mesh: ../../data/meshes/hand.off}
+noise: {kinds: [gaussian], levels: [0.001, 0.0025, 0.005, 0.01, 0.02, 0.04], units: relative}
 seeds: [1]
 methods:
   - {name: pcsd, config: ../default.yaml}

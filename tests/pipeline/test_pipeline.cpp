@@ -79,3 +79,30 @@ TEST_CASE("boundary seeds are found on an open square and hardly ever on a close
   CHECK(count(open, "phase1.boundary_groups") > 0.05 * count(open, "phase1.groups"));
   CHECK(count(closed, "phase1.boundary_groups") < 0.02 * count(closed, "phase1.groups"));
 }
+
+TEST_CASE("patches in a sparse region are grown, not skipped, and its points come out better", "[pipeline]") {
+  // A sphere with a cap at a quarter of the density: a ball of r0 (× the median spacing) around a cap
+  // point holds about a quarter of the points it holds elsewhere.
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  Points clean;
+  std::size_t k = 0;
+  for (const Vec3& p : test::sphere(4000, 1.0, 7))
+    if (p.z() < 0.5 || k++ % 4 == 0) clean.push_back(p);
+  const Points noisy = test::noisy(clean, 0.01, 8);
+  auto cap_mse = [&](const Points& out) {
+    Points cap;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (clean[i].z() > 0.55) cap.push_back(out[i]);
+    return mse(cap, dist);
+  };
+  RunSummary grown, skipped;
+  const Points g = denoise(small_config({"noise.sigma=0.01", "patch.sparse=grow"}), Cloud{noisy, {}}, 2, &grown);
+  const Points s = denoise(small_config({"noise.sigma=0.01", "patch.sparse=skip"}), Cloud{noisy, {}}, 2, &skipped);
+  const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
+  INFO("cap MSE: noisy " << cap_mse(noisy) << ", grown " << cap_mse(g) << ", skipped " << cap_mse(s));
+  CHECK(count(grown, "phase1.skipped_groups") == 0);
+  CHECK(count(grown, "phase2.points_without_estimate") == 0);
+  CHECK(count(skipped, "phase1.skipped_groups") > 0);
+  CHECK(cap_mse(g) < cap_mse(s));
+  CHECK(cap_mse(g) * 2.0 < cap_mse(noisy));
+}

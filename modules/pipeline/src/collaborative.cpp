@@ -211,14 +211,19 @@ GroupResult Phase::process(Index seed) const {
   const Points& guide = data_.guide;
   const auto t0 = Clock::now();
   std::vector<Neighbor> nn;
+  const std::size_t min_points = static_cast<std::size_t>(st_.patch.min_points);
   auto patch = [&](Index centre) {
     tree_.radius(guide[centre], r0_, nn);
+    // Where the cloud is sparser than its median spacing (coarse or unevenly meshed models), a ball of r0
+    // holds too few points to estimate from; skipped, its points kept the pilot's position (camel at 0.5%
+    // noise: 16% of the points). Grown to the nearest points instead, r0 adapts to the local spacing.
+    if (st_.patch.sparse == "grow" && nn.size() < min_points) tree_.knn(guide[centre], min_points, nn);
     std::vector<Index> idx(nn.size());
     for (std::size_t i = 0; i < nn.size(); ++i) idx[i] = nn[i].index;
     return idx;
   };
   std::vector<Member> group{{seed, patch(seed), RigidTransform{}, 0.0}};
-  if (group[0].points.size() < static_cast<std::size_t>(st_.patch.min_points)) {
+  if (group[0].points.size() < min_points) {
     result.skipped = true;
     return result;
   }
@@ -242,7 +247,7 @@ GroupResult Phase::process(Index seed) const {
     for (const Neighbor& w : window) {
       if (w.index == seed) continue;
       std::vector<Index> points = patch(w.index);
-      if (points.size() < static_cast<std::size_t>(st_.patch.min_points)) continue;
+      if (points.size() < min_points) continue;
       const Alignment a = matcher_->align(*model_, *reference, points, mu_);
       if (a.converged && a.distance < mu_ && a.transform.R.allFinite() && a.transform.t.allFinite())
         accepted.push_back({w.index, std::move(points), a.transform, a.distance});

@@ -36,14 +36,19 @@ struct PipelineSettings {
 struct PatchSettings {
   double radius = 2.5;
   std::string radius_units = "spacing";
-  int min_points = 8;
+  int min_points = 16;
+  std::string sparse = "grow";
   template <class V>
   void visit(V& v) {
     using namespace config;
     v("radius", radius, "r0 of eq. (8)", positive());
     v("radius_units", radius_units, "`spacing`: × the median point spacing; `absolute`: model units",
       one_of({"spacing", "absolute"}));
-    v("min_points", min_points, "patches with fewer points are not used", between(3, 100000));
+    v("min_points", min_points, "the fewest points a patch is used with", between(3, 100000));
+    v("sparse", sparse,
+      "a patch with fewer than min_points points within r0: `grow` it to the min_points nearest points (r0 "
+      "adapts to sparse regions); `skip` it (a fixed r0, the paper), leaving its points to other patches",
+      one_of({"grow", "skip"}));
   }
 };
 
