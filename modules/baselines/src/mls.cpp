@@ -50,7 +50,7 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
           // The cut is robust × σ, unless the first fit's own residual scale is over twice σ: then the
           // shape departs from a quadric by more than the noise (a coarse model, or a σ given below the
           // misfit), and a cut at a few σ discards most of the neighbourhood and leaves a degenerate fit
-          // (cow at 0.1% noise with σ given: the pilot 11× the input's MSE).
+          // (cow at 0.1% noise: the pilot at 3.2× the input's MSE with the true σ given, 11.7× with σ/2).
           std::vector<double> r(idx.size());
           for (std::size_t j = 0; j < idx.size(); ++j) r[j] = std::abs(fit.residual(points[idx[j]]));
           const double cut = p.robust * std::max(sigma, 0.5 * 1.4826 * median(std::move(r)));
