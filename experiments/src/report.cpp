@@ -103,13 +103,12 @@ const Configuration* configuration_of(const Plan& plan, const Stats& s) {
 
 /// What the seeds say about a swap against the base: the same noisy cloud per seed, so the signs of the
 /// paired differences show whether a change is real or within the seed-to-seed spread.
-std::string paired_verdict(const std::vector<Row>& rows, const std::string& model, const std::string& kind, double level,
-                           const std::string& swap, const std::vector<std::uint64_t>& seeds) {
+std::string paired_verdict(const std::map<std::string, const Row*>& by_key, const std::string& model,
+                           const std::string& kind, double level, const std::string& swap,
+                           const std::vector<std::uint64_t>& seeds) {
   auto row = [&](std::uint64_t seed, const std::string& method) -> const Row* {
-    const std::string key = Row::key_of(model, kind, level, seed, method, "ablation", "");
-    for (const Row& r : rows)
-      if (r.key() == key) return &r;
-    return nullptr;
+    const auto it = by_key.find(Row::key_of(model, kind, level, seed, method, "ablation", ""));
+    return it == by_key.end() ? nullptr : it->second;
   };
   int worse = 0, better = 0, n = 0;
   for (std::uint64_t seed : seeds) {
@@ -135,6 +134,9 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
                    const fs::path& dir, const ExperimentOptions& options) {
   const ExperimentSpec& spec = plan.spec;
   const std::vector<Stats> all = aggregate(rows);
+  std::map<std::string, const Row*> by_key;  // ablation rows, for the paired per-seed comparison
+  for (const Row& r : rows)
+    if (r.variant == "ablation") by_key.emplace(r.key(), &r);
   std::vector<std::string> methods;
   for (const MethodSpec& m : spec.methods) methods.push_back(m.name);
 
@@ -255,7 +257,7 @@ void write_reports(const Plan& plan, const std::vector<LoadedModel>& models, con
             if (!(s && b && b->mse > 0)) continue;
             delta += fmt::format(" {:+.0f}%", 100.0 * (s->mse / b->mse - 1.0));
             if (!swap) continue;
-            const std::string verdict = paired_verdict(rows, model.spec.name, kind, level, name, spec.seeds);
+            const std::string verdict = paired_verdict(by_key, model.spec.name, kind, level, name, spec.seeds);
             if (!verdict.empty())
               shows += fmt::format("{}{}{}", shows.empty() ? "" : " — ",
                                    spec.noise.levels.size() > 1 ? fmt::format("σ={}: ", level) : "", verdict);

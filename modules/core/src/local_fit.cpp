@@ -244,7 +244,7 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     R *= kGrowth;
     sigma = next;
   }
-    return sigma;
+  return sigma;
 }
 
 }  // namespace pcsd

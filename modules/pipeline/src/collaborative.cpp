@@ -212,12 +212,13 @@ GroupResult Phase::process(Index seed) const {
   const auto t0 = Clock::now();
   std::vector<Neighbor> nn;
   const std::size_t min_points = static_cast<std::size_t>(st_.patch.min_points);
+  const bool grow = st_.patch.sparse == "grow";
   auto patch = [&](Index centre) {
     tree_.radius(guide[centre], r0_, nn);
     // Where the cloud is sparser than its median spacing (coarse or unevenly meshed models), a ball of r0
     // holds too few points to estimate from; skipped, its points kept the pilot's position (camel at 0.5%
     // noise: 16% of the points). Grown to the nearest points instead, r0 adapts to the local spacing.
-    if (st_.patch.sparse == "grow" && nn.size() < min_points) tree_.knn(guide[centre], min_points, nn);
+    if (grow && nn.size() < min_points) tree_.knn(guide[centre], min_points, nn);
     std::vector<Index> idx(nn.size());
     for (std::size_t i = 0; i < nn.size(); ++i) idx[i] = nn[i].index;
     return idx;
