@@ -18,6 +18,7 @@ option(PCSD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(PCSD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 option(PCSD_WITH_PCL "Build the PCL baselines (pcl_mls; needs libpcl-dev)" OFF)
 option(PCSD_WITH_CGAL "Build the CGAL baselines (cgal_jet, cgal_bilateral, cgal_wlop; needs libcgal-dev)" OFF)
+option(PCSD_WITH_PYTHON "Build the pcsd Python module (needs pybind11-dev, python3-dev, python3-numpy)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)
@@ -70,6 +71,9 @@ add_subdirectory(modules/baselines)
 add_subdirectory(modules/pipeline)
 add_subdirectory(experiments)
 add_subdirectory(apps)
+if(PCSD_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PCSD_BUILD_TESTS AND BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)

@@ -152,6 +152,24 @@ TEST_CASE("config files: missing, not YAML, not a map", "[config]") {
   CHECK(load(dir.file("empty.yaml"), {}).node.IsMap());
 }
 
+TEST_CASE("an in-memory map loads like a file: extends, assignments, messages without a file", "[config]") {
+  test::TempDir dir;
+  test::write_bytes(dir.file("base.yaml"), "count: 4\ninner:\n  radius: 3\n  units: absolute\n");
+  YAML::Node root(YAML::NodeType::Map);
+  root["extends"] = dir.file("base.yaml");
+  root["inner"]["radius"] = "5";
+  const Section s = load_map(root, {"count=6"});
+  const Outer o = parse<Outer>(s);
+  CHECK(o.count == 6);                  // the assignment wins
+  CHECK(o.inner.radius == 5.0);         // the map wins over its base
+  CHECK(o.inner.units == "absolute");  // inherited
+  CHECK_FALSE(root["count"]);           // the caller's map is not modified
+  root["inner"]["radius"] = "-1";
+  CHECK_THROWS_WITH(parse<Outer>(load_map(root, {})), "inner.radius: must be > 0, got -1");
+  root["extends"] = dir.file("none.yaml");
+  CHECK_THROWS_WITH(load_map(root, {}), Catch::Contains("none.yaml") && Catch::Contains("cannot open"));
+}
+
 TEST_CASE("the describer lists parameters with defaults and constraints", "[config]") {
   const auto rows = describe(Outer{});
   REQUIRE(rows.size() == 7);

@@ -284,6 +284,8 @@ void record_origin(const YAML::Node& node, const std::string& path, const std::s
     if (kv.first.IsScalar()) record_origin(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), file, source);
 }
 
+YAML::Node expand(YAML::Node root, const std::string& file, Source& source, int depth);
+
 YAML::Node load_file(const std::string& file, Source& source, int depth) {
   if (depth > 16) throw ConfigError("config file '" + file + "': `extends:` chain too deep (a cycle?)");
   // Only a regular file: a folder, a FIFO or /dev/zero would fail obscurely or never end.
@@ -298,6 +300,11 @@ YAML::Node load_file(const std::string& file, Source& source, int depth) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError(fmt::format("config file '{}' line {}: not valid YAML: {}", file, e.mark.line + 1, e.msg));
   }
+  return expand(root, file, source, depth);
+}
+
+/// A loaded top-level node, checked and merged over the file its `extends:` names.
+YAML::Node expand(YAML::Node root, const std::string& file, Source& source, int depth) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap())
     throw ConfigError("config file '" + file + "': " + detail::type_error(root, "a map of sections at the top level"));
@@ -305,7 +312,7 @@ YAML::Node load_file(const std::string& file, Source& source, int depth) {
   const YAML::Node extends = get(root, "extends");
   if (!extends.IsDefined()) return root;
   if (!extends.IsScalar() || extends.Scalar().empty())
-    throw ConfigError(fmt::format("extends ({}:{}): {}", file, extends.Mark().line + 1,
+    throw ConfigError(fmt::format("extends{}: {}", file.empty() ? "" : fmt::format(" ({}:{})", file, extends.Mark().line + 1),
                                   detail::type_error(extends, "the path of a config file")));
   std::string base = extends.Scalar();
   if (base.front() != '/') {
@@ -328,6 +335,13 @@ Section load(const std::string& file, const std::vector<std::string>& assignment
   if (!file.empty()) root = load_file(file, *source, 0);
   for (const auto& a : assignments) apply_assignment(root, a, *source);
   return Section{root, "", source};
+}
+
+Section load_map(const YAML::Node& root, const std::vector<std::string>& assignments) {
+  auto source = std::make_shared<Source>();  // no file: its keys have no line to cite
+  YAML::Node merged = expand(YAML::Clone(root), "", *source, 0);
+  for (const auto& a : assignments) apply_assignment(merged, a, *source);
+  return Section{merged, "", source};
 }
 
 std::string emit(const YAML::Node& node) {

@@ -303,6 +303,10 @@ struct Codec<Raw> {
 /// inherited one, and a key set to `~` (null) is removed.
 Section load(const std::string& file, const std::vector<std::string>& assignments);
 
+/// load() for a top-level map built in memory (a Python dict): messages name its keys without a file
+/// or line, and a relative `extends:` is taken from the working directory.
+Section load_map(const YAML::Node& root, const std::vector<std::string>& assignments);
+
 /// `over` merged onto `base` by the rules of `extends:` (neither is modified).
 YAML::Node merge_over(const YAML::Node& base, const YAML::Node& over);
 

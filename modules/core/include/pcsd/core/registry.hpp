@@ -78,6 +78,8 @@ class Registry {
     std::string name = entry.name;
     entries_.emplace(std::move(name), std::move(entry));
   }
+  /// Unregisters `name` (a binding replacing its own plug-in); false if it was not registered.
+  bool remove(const std::string& name) { return entries_.erase(name) != 0; }
   bool contains(const std::string& name) const { return entries_.count(name) != 0; }
   /// Registered names, sorted.
   std::vector<std::string> names() const {
