@@ -17,10 +17,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <optional>
 #include <string>
+#include <thread>
 
 namespace py = pybind11;
 using namespace pcsd;
@@ -168,10 +170,23 @@ PYBIND11_MODULE(pcsd, m) {
         summary.set("points", static_cast<long long>(cloud.size()));
         summary.set("method", cfg.method);
         summary.set("threads", static_cast<long long>(n_threads));
+        // Ctrl-C: Python runs signal handlers on its main thread only, so the calling thread (which also
+        // works on groups) looks for a pending signal as it finishes groups, at most every 0.1 s; the
+        // KeyboardInterrupt it raises stops the run (parallel_for starts no new work after an error).
+        const auto caller = std::this_thread::get_id();
+        auto last_check = std::chrono::steady_clock::now();
+        auto on_progress = [caller, &last_check](const std::string&, std::size_t, std::size_t) {
+          if (std::this_thread::get_id() != caller) return;
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last_check < std::chrono::milliseconds(100)) return;
+          last_check = now;
+          py::gil_scoped_acquire gil;
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        };
         Points out;
         {
           py::gil_scoped_release release;  // a Python Laplacian takes it back per call
-          out = pcsd::denoise(cfg, cloud, n_threads, &summary);
+          out = pcsd::denoise(cfg, cloud, n_threads, &summary, {}, on_progress);
         }
         return py::make_tuple(to_array(std::move(out)), summary_dict(summary));
       },

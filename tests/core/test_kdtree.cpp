@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
+
 #include <algorithm>
 #include <limits>
 
@@ -129,6 +131,13 @@ TEST_CASE("parallel_for gives the same result for any thread count and reports t
     } catch (const std::runtime_error& e) {
       CHECK(std::string(e.what()) == "fail 29");
     }
+    // After a failure no new chunk starts: a cancelled run does not finish its work first.
+    std::atomic<std::size_t> ran{0};
+    CHECK_THROWS(parallel_for(100000, threads, [&](std::size_t i) {
+      ++ran;
+      if (i == 10) throw std::runtime_error("stop");
+    }));
+    CHECK(ran.load() < 1000);
   }
 }
 

@@ -232,3 +232,22 @@ def test_inputs_are_validated(sphere):
     a, _ = pcsd.denoise(fortran, config={"method": "mls"}, threads=1)
     b, _ = pcsd.denoise(noisy, config={"method": "mls"}, threads=1)
     assert np.array_equal(a, b)
+
+
+def test_ctrl_c_stops_a_run(sphere):
+    import signal
+    import threading
+    import time
+
+    _, _, noisy = sphere
+    t0 = time.time()
+    pcsd.denoise(noisy, threads=2)
+    full = time.time() - t0
+    timer = threading.Timer(0.25 * full, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    t0 = time.time()
+    with pytest.raises(KeyboardInterrupt):
+        pcsd.denoise(noisy, threads=2)
+    stopped = time.time() - t0
+    timer.join()
+    assert stopped < 0.75 * full, (stopped, full)
