@@ -6,7 +6,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 # NO_EXTRAS: no LTO, which only slowed the link; the module calls into the same static libraries as the CLI.
 pybind11_add_module(pcsd_python NO_EXTRAS module.cpp python_laplacian.cpp)
-target_link_libraries(pcsd_python PRIVATE pcsd::pipeline pcsd::metrics)
+target_link_libraries(pcsd_python PRIVATE pcsd::pipeline pcsd::metrics pcsd::experiments)
 pcsd_set_warnings(pcsd_python)
 set_target_properties(pcsd_python PROPERTIES OUTPUT_NAME pcsd LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 

@@ -7,6 +7,7 @@
 #include "pcsd/core/error.hpp"
 #include "pcsd/core/io.hpp"
 #include "pcsd/core/parallel.hpp"
+#include "pcsd/experiments/experiment.hpp"
 #include "pcsd/metrics/evaluate.hpp"
 #include "pcsd/metrics/noise.hpp"
 #include "pcsd/pipeline/builtins.hpp"
@@ -299,6 +300,61 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
       },
       py::arg("config") = py::none(), py::arg("seed") = py::none(),
       "The configuration a denoise() call would run, every default filled in, as YAML text.");
+
+  m.def(
+      "run_experiment",
+      [](const py::object& spec, const py::object& output, std::optional<int> threads, bool quiet, bool plan) {
+        const py::object fspath = py::module_::import("os").attr("fspath");
+        experiments::ExperimentOptions options;
+        options.output = py::str(fspath(output));
+        options.threads = thread_count(threads);
+        options.quiet = quiet;
+        options.plan_only = plan;
+        const std::string file = py::str(fspath(spec));
+        std::size_t runs = 0;
+        {
+          py::gil_scoped_release release;  // Python Laplacians named by the experiment take it back
+          runs = experiments::run_experiment(file, options);
+        }
+        // The folder's tables as lists of dicts, numbers as numbers (the files stay the record).
+        const py::object reader = py::module_::import("csv").attr("DictReader");
+        const py::object exists = py::module_::import("os").attr("path").attr("exists");
+        auto table = [&](const char* name) {
+          py::list rows;
+          const std::string path = options.output + "/" + name;
+          if (plan || !exists(path).cast<bool>()) return rows;
+          const py::object f = py::module_::import("builtins").attr("open")(path, "r", py::arg("newline") = "");
+          for (const py::handle row : reader(f)) {
+            py::dict d;
+            for (const auto& kv : row.cast<py::dict>()) {
+              const std::string v = py::str(kv.second);
+              try {
+                std::size_t used = 0;
+                const double x = std::stod(v, &used);
+                if (used != v.size()) throw std::invalid_argument(v);
+                d[kv.first] = v.find_first_of(".eEn") == std::string::npos ? py::object(py::int_(static_cast<long long>(x)))
+                                                                          : py::object(py::float_(x));
+              } catch (const std::exception&) {
+                d[kv.first] = v;
+              }
+            }
+            rows.append(d);
+          }
+          f.attr("close")();
+          return rows;
+        };
+        py::dict d;
+        d["runs_done"] = runs;
+        d["folder"] = options.output;
+        d["results"] = table("results.csv");
+        d["summary"] = table("summary.csv");
+        return d;
+      },
+      py::arg("spec"), py::arg("output"), py::arg("threads") = py::none(), py::arg("quiet") = true,
+      py::arg("plan") = false,
+      R"(Runs (or resumes) `pcsd experiment SPEC -o OUTPUT` in this process, so Laplacians registered from
+Python can be named in its methods and ablation swaps. Returns {'runs_done', 'folder', 'results',
+'summary'}: the last two are results.csv and summary.csv as lists of dicts. plan: validate and count only.)");
 
   m.attr("_laplacians") = py::dict();  // keeps registered callables alive
   m.def(

@@ -251,3 +251,34 @@ def test_ctrl_c_stops_a_run(sphere):
     stopped = time.time() - t0
     timer.join()
     assert stopped < 0.75 * full, (stopped, full)
+
+
+def test_an_experiment_ablates_a_python_laplacian(tmp_path):
+    calls = []
+
+    @pcsd.register_laplacian("numpy_knn_exp")
+    def numpy_knn_exp(points, k=10):
+        calls.append(len(points))
+        return knn_laplacian(points, k)
+
+    spec = tmp_path / "exp.yaml"
+    spec.write_text(
+        "name: python_swap\ndescription: a Python Laplacian against the built-in\n"
+        f"models:\n  - {{mesh: {os.path.join(SOURCE, 'data', 'meshes', 'elephant.off')}}}\n"
+        "noise: {kinds: [gaussian], levels: [0.01], units: relative}\nseeds: [1]\n"
+        f"ablations:\n  base: {DEFAULT}\n"
+        "  swaps:\n    - {name: numpy, set: {laplacian.type: numpy_knn_exp}, note: the numpy kNN Laplacian}\n"
+        "render: false\n")
+    out = tmp_path / "out"
+    plan = pcsd.run_experiment(spec, out, plan=True)
+    assert plan["runs_done"] == 0 and not calls
+    done = pcsd.run_experiment(spec, out, threads=2)
+    assert done["runs_done"] == 3 and calls  # the noisy input's row, the base, the swap
+    rows = {r["method"]: r for r in done["results"] if r["method"] != "noisy"}
+    assert set(rows) == {"base", "numpy"}, rows.keys()
+    noisy = next(r for r in done["results"] if r["method"] == "noisy")
+    assert rows["numpy"]["mse"] < noisy["mse"] and isinstance(rows["numpy"]["mse"], float)
+    # The same operator: the same error up to round-off (here within 2%, one seed).
+    assert abs(rows["numpy"]["mse"] - rows["base"]["mse"]) < 0.02 * rows["base"]["mse"]
+    again = pcsd.run_experiment(spec, out, threads=2)  # resumes: nothing left to do
+    assert again["runs_done"] == 0
