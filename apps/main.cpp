@@ -127,13 +127,7 @@ int run_eval(const Options& o) {
   }
   if (o.json) {
     nlohmann::ordered_json j;
-    j["points"] = r.points;
-    j["mse"] = r.mse;
-    j["medsq"] = r.medsq;
-    j["mean_distance"] = r.mean_distance;
-    j["chamfer"] = r.chamfer;
-    j["hausdorff"] = r.hausdorff;
-    j["aligned"] = r.aligned;
+    visit_figures(r, [&j](const char* name, const auto& value) { j[name] = value; });
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("points         {}\n", r.points);

@@ -8,6 +8,7 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 pybind11_add_module(pcsd_python NO_EXTRAS module.cpp python_laplacian.cpp)
 target_link_libraries(pcsd_python PRIVATE pcsd::pipeline pcsd::metrics pcsd::experiments)
 pcsd_set_warnings(pcsd_python)
+target_compile_definitions(pcsd_python PRIVATE PCSD_VERSION="${PROJECT_VERSION}")
 set_target_properties(pcsd_python PROPERTIES OUTPUT_NAME pcsd LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 
 if(PCSD_BUILD_TESTS AND BUILD_TESTING)

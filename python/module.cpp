@@ -142,6 +142,7 @@ py::object summary_dict(const RunSummary& s) { return py::module_::import("json"
 
 PYBIND11_MODULE(pcsd, m) {
   m.doc() = "Patch-collaborative spectral point-cloud denoising (Rosman, Dubrovina, Kimmel 2013)";
+  m.attr("__version__") = PCSD_VERSION;
   register_builtins();  // before any plug-in, so a plug-in can never take a built-in's name
 
   static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
@@ -228,13 +229,7 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
           r = evaluate(p, mesh, options);
         }
         py::dict d;
-        d["points"] = r.points;
-        d["mse"] = r.mse;
-        d["medsq"] = r.medsq;
-        d["mean_distance"] = r.mean_distance;
-        d["chamfer"] = r.chamfer;
-        d["hausdorff"] = r.hausdorff;
-        d["aligned"] = r.aligned;
+        visit_figures(r, [&d](const char* name, const auto& value) { d[name] = value; });
         if (per_point) d["squared"] = py::array_t<double>(static_cast<py::ssize_t>(r.squared.size()), r.squared.data());
         return d;
       },

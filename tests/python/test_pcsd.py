@@ -75,6 +75,10 @@ def test_read_write_round_trip(tmp_path, sphere):
         assert np.array_equal(back, noisy), ext  # float64 PLY, shortest round-trip text otherwise
 
 
+def test_version():
+    assert pcsd.__version__.count(".") == 2
+
+
 def test_read_mesh_gives_triangles():
     V, F = pcsd.read_mesh(os.path.join(SOURCE, "data", "meshes", "fandisk.off"))
     assert V.shape == (6475, 3) and F.shape[1] == 3 and F.dtype == np.int64

@@ -30,6 +30,18 @@ struct ErrorReport {
   std::vector<double> squared; ///< per point, after the alignment; only with EvalOptions::keep_distances
 };
 
+/// Calls f(name, value) for each figure of a report, in the order `pcsd eval --json` prints them.
+template <class F>
+void visit_figures(const ErrorReport& r, F&& f) {
+  f("points", r.points);
+  f("mse", r.mse);
+  f("medsq", r.medsq);
+  f("mean_distance", r.mean_distance);
+  f("chamfer", r.chamfer);
+  f("hausdorff", r.hausdorff);
+  f("aligned", r.aligned);
+}
+
 /// Squared distance of every point to the surface.
 std::vector<double> squared_distances(const Points& points, const MeshDistance& surface, int threads);
 
