@@ -8,6 +8,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <vector>
+
 using namespace pcsd;
 
 TEST_CASE("the noise estimate is within 20% on a sphere, a cube and a plane, from nearly clean (σ = 0.1% of the size) to 2%", "[noise]") {
@@ -37,12 +40,15 @@ TEST_CASE("the noise estimate stays within 25% on a densely sampled model where 
 
 TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-shark at Table 1's three levels", "[noise][data]") {
   // Table 1's σ on fandisk (three noise seeds), the same relative levels (0.5, 1, 2% of the largest side)
-  // on two other CGAL models. Mesh vertices, as the harness uses them.
+  // on two other CGAL models. Mesh vertices, as the harness uses them. The sanitizer run (PCSD_TEST_QUICK)
+  // takes one seed: the same code on the same data, at a third of its ~9 instrumented minutes.
+  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
+                                                                          : std::vector<std::uint64_t>{1, 2, 3};
   for (const char* name : {"fandisk", "bunny00", "mech-holes-shark"}) {
     const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
     const double side = std::string(name) == "fandisk" ? 1.0 : BoundingBox::of(mesh.vertices).largest_side();
     for (double level : {0.005, 0.01, 0.02})
-      for (std::uint64_t seed : {1u, 2u, 3u}) {
+      for (const std::uint64_t seed : seeds) {
         const double sigma = level * side;
         const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
         const KdTree tree(noisy);
