@@ -70,6 +70,8 @@ PluginParams signature_params(const std::string& name, const py::object& fn) {
       continue;
     }
     if (kind == 2 || kind == 4) continue;
+    if (kind == 0)  // passed by keyword, so it cannot be positional-only
+      throw py::type_error("register_laplacian('" + name + "'): parameter '" + pname + "' is positional-only");
     const py::object d = item.attr("default");
     if (d.is(empty))
       throw py::type_error("register_laplacian('" + name + "'): parameter '" + pname +

@@ -186,6 +186,9 @@ def test_plugin_errors_reach_the_caller(sphere):
         pcsd.register_laplacian("knn_graph")(lambda points: None)
     with pytest.raises(TypeError, match="needs a default"):
         pcsd.register_laplacian("no_default")(lambda points, k: None)
+    with pytest.raises(TypeError, match="'k' is positional-only"):
+        exec("def positional(points, k=1, /): pass", globals())
+        pcsd.register_laplacian("positional")(globals()["positional"])
 
 
 def test_config_errors_raise_with_the_library_message(sphere, tmp_path):
