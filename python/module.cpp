@@ -30,6 +30,9 @@ using namespace pcsd;
 
 namespace {
 
+/// A str or os.PathLike as a path string.
+std::string path_of(const py::handle& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
+
 /// Checks an (N, 3) array of real numbers, all finite, and copies it into Points.
 Points to_points(const py::handle& obj, const char* what) {
   if (!py::isinstance<py::array>(obj))
@@ -89,24 +92,24 @@ Mesh to_mesh(const py::handle& vertices, const py::handle& faces) {
 }
 
 /// A Python value as YAML (a dict config); floats keep every digit.
-YAML::Node to_yaml(const py::handle& v, const std::string& where) {
+YAML::Node yaml_of(const py::handle& v, const std::string& where) {
   if (v.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(v)) return YAML::Node(v.cast<bool>() ? "true" : "false");
   if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) return YAML::Node(std::string(py::repr(v)));
   if (py::isinstance<py::str>(v)) return YAML::Node(v.cast<std::string>());
-  if (py::hasattr(v, "__fspath__")) return YAML::Node(std::string(py::str(v.attr("__fspath__")())));
+  if (py::hasattr(v, "__fspath__")) return YAML::Node(path_of(v));
   if (py::isinstance<py::dict>(v)) {
     YAML::Node n(YAML::NodeType::Map);
     for (const auto& kv : py::reinterpret_borrow<py::dict>(v)) {
       if (!py::isinstance<py::str>(kv.first)) throw ConfigError(where + ": keys must be strings");
       const std::string key = kv.first.cast<std::string>();
-      n[key] = to_yaml(kv.second, where.empty() ? key : where + "." + key);
+      n[key] = yaml_of(kv.second, where.empty() ? key : where + "." + key);
     }
     return n;
   }
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     YAML::Node n(YAML::NodeType::Sequence);
-    for (const auto& x : v) n.push_back(to_yaml(x, where + "[]"));
+    for (const auto& x : v) n.push_back(yaml_of(x, where + "[]"));
     return n;
   }
   throw ConfigError((where.empty() ? std::string("config") : where) + ": a " +
@@ -119,12 +122,11 @@ RunConfig load_config(const py::object& config, const std::optional<std::uint64_
   if (seed) assignments.push_back("seed=" + std::to_string(*seed));  // as the CLI's --seed
   if (config.is_none()) return RunConfig::load("", assignments);
   if (py::isinstance<py::dict>(config)) {
-    const YAML::Node root = to_yaml(config, "");
+    const YAML::Node root = yaml_of(config, "");
     return RunConfig::resolve(config::load_map(root, assignments));
   }
   if (py::isinstance<py::str>(config) || py::hasattr(config, "__fspath__")) {
-    const std::string path = py::str(py::module_::import("os").attr("fspath")(config));
-    return RunConfig::load(path, assignments);
+    return RunConfig::load(path_of(config), assignments);
   }
   throw ConfigError("config: expected None, a dict or the path of a YAML file, got " +
                     std::string(py::str(py::type::of(config).attr("__name__"))));
@@ -250,7 +252,7 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
   m.def(
       "read",
       [](const py::object& path) {
-        Cloud c = io::read_cloud(py::str(py::module_::import("os").attr("fspath")(path)));
+        Cloud c = io::read_cloud(path_of(path));
         return to_array(std::move(c.points));
       },
       py::arg("path"), "The points of a .ply, .xyz, .pwn or .off file, as an (N, 3) array.");
@@ -258,7 +260,7 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
   m.def(
       "read_mesh",
       [](const py::object& path) {
-        Mesh mesh = io::read_mesh(py::str(py::module_::import("os").attr("fspath")(path)));
+        Mesh mesh = io::read_mesh(path_of(path));
         py::array_t<std::int64_t> faces({static_cast<py::ssize_t>(mesh.triangles.size()), static_cast<py::ssize_t>(3)});
         auto f = faces.mutable_unchecked<2>();
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -271,7 +273,7 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
       "write",
       [](const py::object& path, const py::object& points) {
         Cloud c{to_points(points, "points"), {}};
-        io::write_cloud(py::str(py::module_::import("os").attr("fspath")(path)), c);
+        io::write_cloud(path_of(path), c);
       },
       py::arg("path"), py::arg("points"),
       "Writes points as .ply (binary float64), .xyz or .off; the file is complete or not written.");
@@ -299,13 +301,12 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
   m.def(
       "run_experiment",
       [](const py::object& spec, const py::object& output, std::optional<int> threads, bool quiet, bool plan) {
-        const py::object fspath = py::module_::import("os").attr("fspath");
         experiments::ExperimentOptions options;
-        options.output = py::str(fspath(output));
+        options.output = path_of(output);
         options.threads = thread_count(threads);
         options.quiet = quiet;
         options.plan_only = plan;
-        const std::string file = py::str(fspath(spec));
+        const std::string file = path_of(spec);
         std::size_t runs = 0;
         {
           py::gil_scoped_release release;  // Python Laplacians named by the experiment take it back
@@ -313,24 +314,23 @@ The same input, config and seed give the same points as `pcsd denoise`, bit for 
         }
         // The folder's tables as lists of dicts, numbers as numbers (the files stay the record).
         const py::object reader = py::module_::import("csv").attr("DictReader");
+        const py::object builtins = py::module_::import("builtins");
         const py::object exists = py::module_::import("os").attr("path").attr("exists");
         auto table = [&](const char* name) {
           py::list rows;
           const std::string path = options.output + "/" + name;
           if (plan || !exists(path).cast<bool>()) return rows;
-          const py::object f = py::module_::import("builtins").attr("open")(path, "r", py::arg("newline") = "");
+          const py::object f = builtins.attr("open")(path, "r", py::arg("newline") = "");
           for (const py::handle row : reader(f)) {
             py::dict d;
             for (const auto& kv : row.cast<py::dict>()) {
-              const std::string v = py::str(kv.second);
-              try {
-                std::size_t used = 0;
-                const double x = std::stod(v, &used);
-                if (used != v.size()) throw std::invalid_argument(v);
-                d[kv.first] = v.find_first_of(".eEn") == std::string::npos ? py::object(py::int_(static_cast<long long>(x)))
-                                                                          : py::object(py::float_(x));
-              } catch (const std::exception&) {
-                d[kv.first] = v;
+              d[kv.first] = kv.second;
+              for (const py::handle number : {py::handle(builtins.attr("int")), py::handle(builtins.attr("float"))}) {
+                try {
+                  d[kv.first] = number(kv.second);
+                  break;
+                } catch (const py::error_already_set&) {  // not that kind of number: keep the text
+                }
               }
             }
             rows.append(d);

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <vector>
 
 namespace py = pybind11;
@@ -183,9 +182,13 @@ class PythonLaplacian : public Laplacian {
   PluginParams params_;
 };
 
-std::set<std::string>& python_names() {
-  static std::set<std::string> names;
-  return names;
+/// `defaults` with a section's values read over them, strictly (unknown keys and wrong types refused).
+PluginParams read_params(PluginParams p, const config::Section& s, const std::vector<const char*>& extra = {}) {
+  config::Reader r(s);
+  for (const char* key : extra) r.accept(key);
+  p.visit(r);
+  r.finish();
+  return p;
 }
 
 }  // namespace
@@ -196,29 +199,20 @@ void register_python_laplacian(const std::string& name, const std::string& summa
   if (name.empty()) throw ConfigError("register_laplacian: the name is empty");
   PluginParams params = signature_params(name, fn);
   auto& reg = registry<Laplacian>();
-  if (python_names().count(name)) reg.remove(name);  // re-running a notebook cell replaces its plug-in
+  // A name in keep_alive is a plug-in registered here before: re-running a notebook cell replaces it.
+  if (keep_alive.contains(name)) reg.remove(name);
   PyObject* raw = fn.ptr();
   Registry<Laplacian>::Entry e;
   e.name = name;
   e.summary = summary.empty() ? "a Laplacian written in Python" : summary;
   e.resolve = [params](const config::Section& s, const std::vector<const char*>& extra) {
-    PluginParams p = params;
-    config::Reader r(s);
-    for (const char* key : extra) r.accept(key);
-    p.visit(r);
-    r.finish();
-    return config::to_yaml(p);
+    return config::to_yaml(read_params(params, s, extra));
   };
   e.create = [name, raw, params](const config::Section& s) -> std::unique_ptr<Laplacian> {
-    PluginParams p = params;
-    config::Reader r(s);
-    p.visit(r);
-    r.finish();
-    return std::make_unique<PythonLaplacian>(name, raw, p);
+    return std::make_unique<PythonLaplacian>(name, raw, read_params(params, s));
   };
   e.params = [params] { return config::describe(params); };
   reg.add(std::move(e));  // a built-in name throws ConfigError here
-  python_names().insert(name);
   keep_alive[py::str(name)] = fn;
 }
 
