@@ -58,3 +58,17 @@ TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-sha
       }
   }
 }
+
+TEST_CASE("the noise estimate stays within 20% at 4% noise, where the first rungs' balls truncate the noise", "[noise][data]") {
+  // blade (8,231 vertices) and bunny (37,706): σ is several point spacings, the first rungs' estimates sit
+  // at the width limit and grow with R. A cut at 1.3× per rung stopped there (σ̂ = 0.19σ and 0.24σ).
+  for (const char* name : {"blade", "bunny00"}) {
+    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
+    const double sigma = 0.04 * BoundingBox::of(mesh.vertices).largest_side();
+    const Points noisy = add_gaussian_noise(mesh.vertices, sigma, 1);
+    const KdTree tree(noisy);
+    const double estimate = estimate_noise_sigma(noisy, tree, 2);
+    INFO(name << " sigma " << sigma << " estimate " << estimate);
+    CHECK(estimate == Approx(sigma).epsilon(0.2));
+  }
+}

@@ -235,11 +235,16 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   for (int step = 1; step < 16; ++step) {
     const bool wide = R >= kWidthPerSigma * sigma;
     if (wide && sigma < 0.2 * R) return at_width();
-    // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise, and the
-    // truncated scale grows with R as fast as R itself (σ̂ ∝ R) while still passing the width test.
-    // A true noise scale stays put on the next rung.
+    // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise: the
+    // truncated scale sits at the width limit (R ≈ 3.0–3.1 σ̂) and grows with R nearly as fast as R
+    // (log-slope ≈ 1) while passing the width test; a true noise scale stays put (slope ≈ 0). So a
+    // rung at the limit counts as a plateau only below slope ½; elsewhere below 1.3× per rung (slope
+    // 0.78), as shape misfit on coarse organic models grows by 1.13–1.25× per rung at 1% noise. With
+    // 1.3× everywhere, 4% noise on blade, bunny and armadillo stopped on truncated scales (σ̂ =
+    // 0.19–0.24σ; blade's MSE 0.88× the input's, 0.55× with the true σ).
+    const bool at_limit = R < 1.1 * kWidthPerSigma * sigma;
     const double next = residual_scale(R * kGrowth);
-    if (wide && next < 1.3 * sigma) return at_width();
+    if (wide && next < (at_limit ? std::sqrt(kGrowth) : 1.3) * sigma) return at_width();
     if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
     sigma = next;
