@@ -59,16 +59,19 @@ TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-sha
   }
 }
 
-TEST_CASE("the noise estimate stays within 20% at 4% noise, where the first rungs' balls truncate the noise", "[noise][data]") {
-  // blade (8,231 vertices) and bunny (37,706): σ is several point spacings, the first rungs' estimates sit
-  // at the width limit and grow with R. A cut at 1.3× per rung stopped there (σ̂ = 0.19σ and 0.24σ).
-  for (const char* name : {"blade", "bunny00"}) {
-    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
-    const double sigma = 0.04 * BoundingBox::of(mesh.vertices).largest_side();
-    const Points noisy = add_gaussian_noise(mesh.vertices, sigma, 1);
+TEST_CASE("the noise estimate stays within 20% where the first rungs' balls lie inside the noise", "[noise][data]") {
+  // blade's (8,231) and bunny's (37,706) vertices at 4% of the size, and 10⁵ samples of blade at 1%: σ
+  // is several point spacings, and the first rungs' estimates are truncated scales that grow with R
+  // without passing the 1.3× test. Without the point-count test they came out at 0.19σ, 0.24σ and 0.15σ.
+  struct Case { const char* name; std::size_t samples; double level; };
+  for (const Case c : {Case{"blade", 0, 0.04}, Case{"bunny00", 0, 0.04}, Case{"blade", 100000, 0.01}}) {
+    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + c.name + ".off"));
+    const Points clean = c.samples ? sample_surface(mesh, c.samples, 1) : mesh.vertices;
+    const double sigma = c.level * BoundingBox::of(clean).largest_side();
+    const Points noisy = add_gaussian_noise(clean, sigma, 1);
     const KdTree tree(noisy);
     const double estimate = estimate_noise_sigma(noisy, tree, 2);
-    INFO(name << " sigma " << sigma << " estimate " << estimate);
+    INFO(c.name << " samples " << c.samples << " sigma " << sigma << " estimate " << estimate);
     CHECK(estimate == Approx(sigma).epsilon(0.2));
   }
 }

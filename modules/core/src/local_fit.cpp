@@ -172,15 +172,17 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   // points within R (so wide neighbourhoods stay cheap). The ball is re-centred on the sample's projection
   // onto its neighbourhood's plane: a ball around the noisy point itself keeps, at its rim, only points at
   // the sample's own height, which bends the fitted surface away from the sample at the centre and
-  // inflates the estimate (+10% on a plane at σ ≈ spacing).
-  auto residual_scale = [&](double R) {
+  // inflates the estimate (+10% on a plane at σ ≈ spacing). `count` is the median number of points of
+  // the (unthinned) cloud within R of a point.
+  auto residual_scale = [&](double R, double& count) {
     std::vector<double> counts;
     std::vector<Neighbor> nn;
     for (std::size_t i = 0; i < points.size(); i += 1 + points.size() / 200) {
       tree.radius(points[i], R, nn);
       counts.push_back(static_cast<double>(nn.size()));
     }
-    const double keep = std::min(1.0, static_cast<double>(kFitPoints) / std::max(1.0, median(counts)));
+    count = median(counts);
+    const double keep = std::min(1.0, static_cast<double>(kFitPoints) / std::max(1.0, count));
     Points thin;
     std::vector<Index> original;
     Rng rng(0x5157A);
@@ -222,7 +224,8 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   // R): stopping on whole rungs made the estimate jump by a rung's misfit when the width test was
   // marginal (fandisk σ = 0.02: +5% or +22% by noise seed).
   double R = 1.5 * spacing;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
-  double sigma = residual_scale(R);
+  double count = 0.0;
+  double sigma = residual_scale(R, count);
   double narrow_R = 0.0, narrow_sigma = 0.0;  // the last rung that was not wide
   auto at_width = [&]() {
     if (!(narrow_R > 0.0) || !(narrow_sigma > 0.0) || !(sigma > 0.0)) return sigma;
@@ -235,19 +238,21 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   for (int step = 1; step < 16; ++step) {
     const bool wide = R >= kWidthPerSigma * sigma;
     if (wide && sigma < 0.2 * R) return at_width();
-    // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise: the
-    // truncated scale sits at the width limit (R ≈ 3.0–3.1 σ̂) and grows with R nearly as fast as R
-    // (log-slope ≈ 1) while passing the width test; a true noise scale stays put (slope ≈ 0). So a
-    // rung at the limit counts as a plateau only below slope ½; elsewhere below 1.3× per rung (slope
-    // 0.78), as shape misfit on coarse organic models grows by 1.13–1.25× per rung at 1% noise. With
-    // 1.3× everywhere, 4% noise on blade, bunny and armadillo stopped on truncated scales (σ̂ =
-    // 0.19–0.24σ; blade's MSE 0.88× the input's, 0.55× with the true σ).
-    const bool at_limit = R < 1.1 * kWidthPerSigma * sigma;
-    const double next = residual_scale(R * kGrowth);
-    if (wide && next < (at_limit ? std::sqrt(kGrowth) : 1.3) * sigma) return at_width();
+    // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise, and the
+    // truncated scale grows with R while still passing the width test. A true noise scale stays put
+    // on the next rung. A ball that lies inside the noise's slab, rather than across a surface, holds
+    // a number of points that grows with its volume (×1.4³ = 2.7 per rung), not its area (×1.96):
+    // such a rung is never the noise scale. Without this test, 4% noise on blade, bunny and armadillo
+    // (their vertices) and 1–2% on 10⁵ samples of blade stopped on truncated scales, σ̂ = 0.1–0.24σ,
+    // and the run barely denoised (blade's vertices at 4%: MSE 0.88× the input's, 0.55× with the true σ).
+    double next_count = 0.0;
+    const double next = residual_scale(R * kGrowth, next_count);
+    const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count;
+    if (wide && !inside_noise && next < 1.3 * sigma) return at_width();
     if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
     sigma = next;
+    count = next_count;
   }
   return sigma;
 }
