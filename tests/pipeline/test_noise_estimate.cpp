@@ -61,8 +61,9 @@ TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-sha
 
 TEST_CASE("the noise estimate stays within 20% where the first rungs' balls lie inside the noise", "[noise][data]") {
   // blade's (8,231) and bunny's (37,706) vertices at 4% of the size, and 10⁵ samples of blade at 1%: σ
-  // is several point spacings, and the first rungs' estimates are truncated scales that grow with R
-  // without passing the 1.3× test. Without the point-count test they came out at 0.19σ, 0.24σ and 0.15σ.
+  // is several point spacings, and the first rungs' estimates are truncated scales that grow with R too
+  // slowly for the 1.3× test to reject them. Without the point-count test they came out at 0.19σ, 0.24σ
+  // and 0.15σ.
   struct Case { const char* name; std::size_t samples; double level; };
   for (const Case c : {Case{"blade", 0, 0.04}, Case{"bunny00", 0, 0.04}, Case{"blade", 100000, 0.01}}) {
     const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + c.name + ".off"));

@@ -242,9 +242,11 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     // truncated scale grows with R while still passing the width test. A true noise scale stays put
     // on the next rung. A ball that lies inside the noise's slab, rather than across a surface, holds
     // a number of points that grows with its volume (×1.4³ = 2.7 per rung), not its area (×1.96):
-    // such a rung is never the noise scale. Without this test, 4% noise on blade, bunny and armadillo
-    // (their vertices) and 1–2% on 10⁵ samples of blade stopped on truncated scales, σ̂ = 0.1–0.24σ,
-    // and the run barely denoised (blade's vertices at 4%: MSE 0.88× the input's, 0.55× with the true σ).
+    // above ×1.4^2.5 = 2.3 such a rung is never the noise scale. Below kMinPoints points the ratio is
+    // too noisy to use (cow's vertices at 0.5%, one seed: +9%). Without this test, truncated scales
+    // passed (σ̂ = 0.07–0.25σ): blade, bunny and armadillo's vertices at 4%, 10⁵ samples of blade at
+    // 0.5–4% and of elephant and cow at 2%; the run then barely denoised (blade's vertices at 4%: MSE
+    // 0.88× the input's, 0.55× with the true σ).
     double next_count = 0.0;
     const double next = residual_scale(R * kGrowth, next_count);
     const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count;
