@@ -63,9 +63,12 @@ TEST_CASE("the noise estimate stays within 20% where the first rungs' balls lie 
   // blade's (8,231) and bunny's (37,706) vertices at 4% of the size, and 10⁵ samples of blade at 1%: σ
   // is several point spacings, and the first rungs' estimates are truncated scales that grow with R too
   // slowly for the 1.3× test to reject them. Without the point-count test they came out at 0.19σ, 0.24σ
-  // and 0.15σ.
+  // and 0.15σ. The sanitizer run (PCSD_TEST_QUICK) takes blade's vertices only: the same code, without
+  // the ~4 instrumented minutes of the two larger clouds.
   struct Case { const char* name; std::size_t samples; double level; };
-  for (const Case c : {Case{"blade", 0, 0.04}, Case{"bunny00", 0, 0.04}, Case{"blade", 100000, 0.01}}) {
+  std::vector<Case> cases = {Case{"blade", 0, 0.04}};
+  if (!std::getenv("PCSD_TEST_QUICK")) cases.insert(cases.end(), {Case{"bunny00", 0, 0.04}, Case{"blade", 100000, 0.01}});
+  for (const Case& c : cases) {
     const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + c.name + ".off"));
     const Points clean = c.samples ? sample_surface(mesh, c.samples, 1) : mesh.vertices;
     const double sigma = c.level * BoundingBox::of(clean).largest_side();
