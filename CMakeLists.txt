@@ -54,8 +54,6 @@ if(PCSD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "PCSD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Coverage instrumentation for everything the targets reach; only the targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Stages depend on core, the pipeline on the stages, the app on the pipeline.
@@ -80,6 +78,22 @@ if(PCSD_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 if(PCSD_FUZZ)
+  # Coverage instrumentation only where the targets' input is parsed: the readers, the config loader and
+  # the stage registries. On the numerical code (kd-tree, ICP, eigensolvers) it guided nothing and made
+  # the sanitizer suite, which shares this build, 2.5x slower (the sphere end-to-end case: 150 s → 59 s).
+  # Only the targets link libFuzzer's main.
+  set(pcsd_parser_sources
+      modules/core/src/config.cpp modules/core/src/error.cpp modules/core/src/io.cpp modules/core/src/io_off.cpp
+      modules/core/src/io_ply.cpp modules/core/src/io_xyz.cpp modules/pipeline/src/builtins.cpp
+      modules/pipeline/src/catalog.cpp modules/pipeline/src/collaborative_config.cpp
+      modules/pipeline/src/run_config.cpp)
+  file(GLOB pcsd_registry_sources RELATIVE ${PROJECT_SOURCE_DIR} modules/*/src/register.cpp)
+  foreach(source IN LISTS pcsd_parser_sources pcsd_registry_sources)
+    get_filename_component(module_dir ${source} DIRECTORY)
+    get_filename_component(module_dir ${module_dir} DIRECTORY)
+    set_source_files_properties(${source} DIRECTORY ${module_dir}
+                                PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  endforeach()
   add_subdirectory(tests/fuzz)
 endif()
 if(PCSD_BUILD_BENCHMARKS)

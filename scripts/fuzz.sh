@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Bounded libFuzzer runs of the PLY, XYZ and OFF readers and the config loader (tests/fuzz/), built with
-# ASan + UBSan by scripts/sanitize.sh into build-asan/. Each target starts from its seed corpus
+# ASan + UBSan by scripts/sanitize.sh into build-asan/; coverage instrumentation is on the code that parses
+# their input only (CMakeLists.txt says why). Each target starts from its seed corpus
 # (tests/fuzz/corpus/<name>/, plus configs/ for the config loader) and runs SECONDS (default 60).
 # A crash, leak, timeout or sanitizer report fails the script; the input is kept in build-asan/fuzz/.
 #   scripts/fuzz.sh [SECONDS]

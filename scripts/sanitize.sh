@@ -2,11 +2,11 @@
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang, in build-asan/, which also
 # holds the libFuzzer targets of scripts/fuzz.sh). The optional PCL/CGAL baselines are not built there:
 # their libraries are not instrumented. Any sanitizer report fails the test that triggered it.
-# Reduced for time (instrumented code runs 3-5x slower): tests/cli/test_cli.sh (success paths, which the
-# plain build covers) is left out, and the bad-input matrix gives the collaborative method smaller groups
-# on its valid clouds, the noise-estimate data test takes one noise seed instead of three, and the
-# truncated-noise estimate test one cloud of its three (PCSD_TEST_QUICK); every Catch2 case and every
-# bad input still runs.
+# Reduced for time (instrumented code runs 10-30x slower: clang inlines little of Eigen under ASan):
+# tests/cli/test_cli.sh (success paths, which the plain build covers) is left out, and the bad-input
+# matrix gives the collaborative method smaller groups on its valid clouds, the noise-estimate data test
+# takes one noise seed instead of three, and the truncated-noise estimate test one cloud of its three
+# (PCSD_TEST_QUICK); every Catch2 case and every bad input still runs.
 #   scripts/sanitize.sh [ctest arguments, e.g. -E pattern]
 set -euo pipefail
 cd "$(dirname "$0")/.."
