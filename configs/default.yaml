@@ -28,11 +28,18 @@
 #    camel −28/−31/−9/−4%, bull −12/−18/−13/−11%, cow −6/−11/−15/−9%, elephant −3/−11/−8/−2%,
 #    bunny −23/−12/−9/−16%, mech-holes-shark −6/−17/−10/−3%; fandisk, 3 seeds at σ = 0.005/0.01/0.02:
 #    −1/−1/−8%).
+#  - where the point spacing is below σ (dense scans), the method runs on a random subset at spacing σ and
+#    the other points are projected onto it (pipeline.thin: 1): r0 and the window, tied to the spacing,
+#    shrink against the noise otherwise. One seed, 5·10⁴ samples at 2% of the size: fandisk, elephant and
+#    blade MSE −29/−15/−53%, 4–28x faster; at 1%: −1/−3/−62%; fandisk's vertices (spacing ≥ σ up to
+#    Table 1's σ = 0.02) are unchanged.
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
 pipeline:
   phases: 2
+  thin: 1.0              # a cloud denser than σ runs on a random subset at spacing σ, the rest is projected
+  thin_min_points: 10000 # but the subset keeps at least this many points
 pilot:
   type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ)
 sampling:

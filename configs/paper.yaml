@@ -5,6 +5,7 @@ noise:
   sigma: auto
 pipeline:
   phases: 2              # phase I hard thresholding, phase II Wiener filtering
+  thin: 0                # every point takes part, however dense the cloud
 pilot:
   type: mls              # step 1: initial estimate by MLS (PCL's in the paper; radius unstated)
   robust: 0              # plain least squares, as PCL's

@@ -3,6 +3,7 @@
 #include "support/shapes.hpp"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 
 using namespace pcsd;
 
@@ -105,4 +106,36 @@ TEST_CASE("patches in a sparse region are grown, not skipped, and its points com
   CHECK(count(skipped, "phase1.skipped_groups") > 0);
   CHECK(cap_mse(g) < cap_mse(s));
   CHECK(cap_mse(g) * 2.0 < cap_mse(noisy));
+}
+
+TEST_CASE("a cloud denser than σ runs on a random subset at spacing σ, and the other points are projected onto it",
+          "[pipeline]") {
+  // 10⁴ points on the unit sphere, ≈ 0.05 apart with the noise; at σ = 0.1, r0 (2.5 spacings) would be 1.2σ.
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  const Points noisy = test::noisy(test::sphere(10000, 1.0, 11), 0.1, 12);
+  RunSummary thinned, floored;
+  const Points out = denoise(small_config({"noise.sigma=0.1", "pipeline.thin_min_points=1000"}), Cloud{noisy, {}}, 2, &thinned);
+  REQUIRE(out.size() == noisy.size());
+  for (const Vec3& x : out) REQUIRE(x.allFinite());
+  INFO(thinned.to_text());
+  const auto subset = std::get<long long>(*thinned.find("thin.points"));
+  CHECK(subset > 2000);
+  CHECK(subset < 4000);
+  const double spacing = std::get<double>(*thinned.find("thin.spacing"));
+  CHECK(spacing > 0.07);
+  CHECK(spacing < 0.125);
+  CHECK(mse(out, dist) * 4.0 < mse(noisy, dist));
+  // Every point, not only the subset's, comes out near the surface.
+  std::size_t far = 0;
+  for (const Vec3& x : out) far += std::abs(dist(x)) > 0.2;
+  CHECK(far < noisy.size() / 200);
+  if (std::getenv("PCSD_TEST_QUICK")) return;  // the larger runs cost minutes under the sanitizers
+  // The floor: a subset of at least thin_min_points (the default, 10⁴, leaves this cloud whole).
+  denoise(small_config({"noise.sigma=0.1", "pipeline.thin_min_points=5000"}), Cloud{noisy, {}}, 2, &floored);
+  const auto floor_subset = std::get<long long>(*floored.find("thin.points"));
+  CHECK(floor_subset > 4700);
+  CHECK(floor_subset < 5300);
+  const Points full = denoise(small_config({"noise.sigma=0.1"}), Cloud{noisy, {}}, 2, nullptr);
+  INFO("MSE: noisy " << mse(noisy, dist) << ", subset " << mse(out, dist) << ", every point " << mse(full, dist));
+  CHECK(mse(out, dist) < mse(full, dist));
 }

@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include "pcsd/core/parallel.hpp"
+#include "pcsd/core/random.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -429,6 +430,64 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
     spacing = median_spacing(noisy.points, tree, ctx.threads);
   }
   if (ctx.summary) ctx.summary->set("spacing", spacing);
+  // Where the spacing is far below σ, every size tied to it (r0, the window) shrinks against the noise: a
+  // patch holds too little surface to tell shape from noise, and the run costs more per unit of area. A
+  // subset at spacing thin·σ carries the surface; the other points only need their noise removed, which
+  // projecting them onto the denoised subset does (the error is along the normal; eq. 11 measures no
+  // tangential error).
+  const double keep =
+      params_.pipeline.thin > 0.0
+          ? std::max(std::pow(spacing / (params_.pipeline.thin * ctx.sigma), 2),
+                     static_cast<double>(params_.pipeline.thin_min_points) / static_cast<double>(noisy.size()))
+          : 1.0;
+  if (keep >= 1.0) return run(noisy, ctx, spacing);
+  constexpr std::size_t kFitPoints = 16;  // per projection fit: the patch.min_points of a sparse patch
+  // A random subset, not an even (Poisson-disk) one: in the noise's slab the points far from the
+  // surface have the fewest neighbours, so a spacing rule keeps them first (fandisk, 5·10⁴ samples at 2%:
+  // MSE 1.44e-4 against 8.7e-5 for a random subset).
+  Cloud subset;
+  std::vector<Index> chosen;
+  Rng rng(ctx.seed, 0x7417);
+  for (std::size_t i = 0; i < noisy.size(); ++i)
+    if (rng.uniform() < keep) {
+      chosen.push_back(static_cast<Index>(i));
+      subset.points.push_back(noisy.points[i]);
+      if (noisy.has_normals()) subset.normals.push_back(noisy.normals[i]);
+    }
+  if (chosen.size() <= 4 * kFitPoints) return run(noisy, ctx, spacing);
+  double subset_spacing = 0.0;
+  {
+    const KdTree tree(subset.points);
+    subset_spacing = median_spacing(subset.points, tree, ctx.threads);
+  }
+  if (ctx.summary) ctx.summary->set("thin.points", static_cast<long long>(chosen.size()));
+  if (ctx.summary) ctx.summary->set("thin.spacing", subset_spacing);
+  const Points denoised = run(subset, ctx, subset_spacing);
+  StageTimer timer(ctx.summary, "thin.projection");
+  Points out(noisy.size());
+  std::vector<char> done(noisy.size(), 0);
+  for (std::size_t j = 0; j < chosen.size(); ++j) out[chosen[j]] = denoised[j], done[chosen[j]] = 1;
+  const KdTree tree(denoised);
+  parallel_for(
+      noisy.size(), ctx.threads,
+      [&](std::size_t i) {
+        if (done[i]) return;
+        const Vec3& x = noisy.points[i];
+        std::vector<Neighbor> nn;
+        tree.knn(x, kFitPoints, nn);
+        const double h = std::sqrt(nn.back().dist2);
+        std::vector<Index> idx(nn.size());
+        std::vector<double> w(nn.size());
+        for (std::size_t j = 0; j < nn.size(); ++j) idx[j] = nn[j].index, w[j] = std::exp(-nn[j].dist2 / (h * h));
+        LocalQuadric q;
+        const Vec3 y = h > 0.0 && fit_local_quadric(denoised, idx, w, h, 2, q) ? q.project(x) : denoised[nn[0].index];
+        out[i] = y.allFinite() ? y : denoised[nn[0].index];
+      },
+      256);
+  return out;
+}
+
+Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, double spacing) const {
   Points pilot;
   {
     if (ctx.on_progress) ctx.on_progress("pilot", 0, 0);

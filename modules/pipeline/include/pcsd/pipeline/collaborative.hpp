@@ -26,9 +26,20 @@ namespace pcsd {
 
 struct PipelineSettings {
   int phases = 2;
+  double thin = 1.0;
+  int thin_min_points = 10000;
   template <class V>
   void visit(V& v) {
     v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
+    v("thin", thin,
+      "if > 0 and the point spacing is below thin × σ (dense scans), the method runs on a random subset with "
+      "that spacing and every other point is projected onto a quadric fitted to the denoised subset; the "
+      "pilot and phase-I stages are then the subset's; 0: every point takes part (the paper)",
+      config::at_least(0.0));
+    v("thin_min_points", thin_min_points,
+      "the subset keeps at least this many points (a coarse subset loses the shape: fandisk's 6475 vertices at "
+      "4% noise thinned to 1400 points doubled the MSE)",
+      config::at_least(1));
   }
 };
 
@@ -139,6 +150,8 @@ class CollaborativeDenoiser : public Denoiser {
   static void register_denoiser();
 
  private:
+  /// Pilot, phase I and phase II on `noisy`, whose noise σ (ctx.sigma) and spacing are known.
+  Points run(const Cloud& noisy, const RunContext& ctx, double spacing) const;
   CollaborativeParams params_;
 };
 
