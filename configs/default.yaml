@@ -28,11 +28,12 @@
 #    camel −28/−31/−9/−4%, bull −12/−18/−13/−11%, cow −6/−11/−15/−9%, elephant −3/−11/−8/−2%,
 #    bunny −23/−12/−9/−16%, mech-holes-shark −6/−17/−10/−3%; fandisk, 3 seeds at σ = 0.005/0.01/0.02:
 #    −1/−1/−8%).
-#  - where the point spacing is below σ (dense scans), the method runs on a random subset at spacing σ and
-#    the other points are projected onto it (pipeline.thin: 1): r0 and the window, tied to the spacing,
-#    shrink against the noise otherwise. One seed, 5·10⁴ samples at 2% of the size: fandisk, elephant and
-#    blade MSE −29/−15/−53%, 4–28x faster; at 1%: −1/−3/−62%; fandisk's vertices (spacing ≥ σ up to
-#    Table 1's σ = 0.02) are unchanged.
+#  - where the point spacing is below σ (dense scans), the method runs on a random subset at spacing σ of
+#    at least 10⁴ points, and the other points are projected onto it (pipeline.thin: 1): r0 and the window,
+#    tied to the spacing, shrink against the noise otherwise. One seed, 5·10⁴ samples at 1%/2% of the size:
+#    fandisk −1/−29%, elephant −3/−20%, blade −26/+16% (its sheets merge in the noise at 2%), 1.3–6.5x
+#    faster; elephant at 10⁵/10⁶ points and 1%: −28/−58%, 3.7x/29x faster. Without the floor, mesh vertices
+#    with σ > spacing lost (fandisk 4%: 2.2x the MSE); clouds of ≤ 10⁴ points are left whole.
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known

@@ -441,7 +441,7 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
                      static_cast<double>(params_.pipeline.thin_min_points) / static_cast<double>(noisy.size()))
           : 1.0;
   if (keep >= 1.0) return run(noisy, ctx, spacing);
-  constexpr std::size_t kFitPoints = 16;  // per projection fit: the patch.min_points of a sparse patch
+  constexpr std::size_t kFitPoints = 16;  // points per projection fit: as many as a grown sparse patch holds
   // A random subset, not an even (Poisson-disk) one: in the noise's slab the points far from the
   // surface have the fewest neighbours, so a spacing rule keeps them first (fandisk, 5·10⁴ samples at 2%:
   // MSE 1.44e-4 against 8.7e-5 for a random subset).
