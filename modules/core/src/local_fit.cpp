@@ -75,21 +75,26 @@ bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, 
   return true;
 }
 
+bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k, std::vector<Neighbor>& nn,
+                     LocalQuadric& out) {
+  tree.knn(x, k, nn);
+  if (nn.size() < 3) return false;
+  const double h = std::sqrt(nn.back().dist2);
+  if (!(h > 0.0)) return false;
+  std::vector<Index> idx(nn.size());
+  std::vector<double> w(nn.size());
+  for (std::size_t j = 0; j < nn.size(); ++j) idx[j] = nn[j].index, w[j] = std::exp(-nn[j].dist2 / (h * h));
+  return fit_local_quadric(points, idx, w, h, 2, out);
+}
+
 std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tree, int k, int threads) {
   std::vector<LocalSurface> out(points.size());
   parallel_for(
       points.size(), threads,
       [&](std::size_t i) {
         std::vector<Neighbor> nn;
-        tree.knn(points[i], static_cast<std::size_t>(k), nn);
-        if (nn.size() < 3) return;
-        const double h = std::sqrt(nn.back().dist2);
-        if (!(h > 0.0)) return;
-        std::vector<Index> idx(nn.size());
-        std::vector<double> w(nn.size());
-        for (std::size_t j = 0; j < nn.size(); ++j) idx[j] = nn[j].index, w[j] = std::exp(-nn[j].dist2 / (h * h));
         LocalQuadric q;
-        if (!fit_local_quadric(points, idx, w, h, 2, q)) return;
+        if (!fit_knn_quadric(points, tree, points[i], static_cast<std::size_t>(k), nn, q)) return;
         LocalSurface& s = out[i];
         s.normal = q.normal_at(points[i]);
         q.curvature(s.k1, s.k2, s.d1, s.d2);

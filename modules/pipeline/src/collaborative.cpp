@@ -460,8 +460,10 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
     const KdTree tree(subset.points);
     subset_spacing = median_spacing(subset.points, tree, ctx.threads);
   }
-  if (ctx.summary) ctx.summary->set("thin.points", static_cast<long long>(chosen.size()));
-  if (ctx.summary) ctx.summary->set("thin.spacing", subset_spacing);
+  if (ctx.summary) {
+    ctx.summary->set("thin.points", static_cast<long long>(chosen.size()));
+    ctx.summary->set("thin.spacing", subset_spacing);
+  }
   const Points denoised = run(subset, ctx, subset_spacing);
   StageTimer timer(ctx.summary, "thin.projection");
   Points out(noisy.size());
@@ -474,13 +476,8 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
         if (done[i]) return;
         const Vec3& x = noisy.points[i];
         std::vector<Neighbor> nn;
-        tree.knn(x, kFitPoints, nn);
-        const double h = std::sqrt(nn.back().dist2);
-        std::vector<Index> idx(nn.size());
-        std::vector<double> w(nn.size());
-        for (std::size_t j = 0; j < nn.size(); ++j) idx[j] = nn[j].index, w[j] = std::exp(-nn[j].dist2 / (h * h));
         LocalQuadric q;
-        const Vec3 y = h > 0.0 && fit_local_quadric(denoised, idx, w, h, 2, q) ? q.project(x) : denoised[nn[0].index];
+        const Vec3 y = fit_knn_quadric(denoised, tree, x, kFitPoints, nn, q) ? q.project(x) : denoised[nn[0].index];
         out[i] = y.allFinite() ? y : denoised[nn[0].index];
       },
       256);

@@ -39,6 +39,11 @@ inline double tukey_biweight(double u, double w = 1.0) {
 bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
                        double scale, int order, LocalQuadric& out);
 
+/// The order-2 fit over the k points of `points` nearest to x, Gaussian-weighted at the k-th distance
+/// (scale). `nn` receives those neighbours. False when they do not determine even a plane.
+bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k, std::vector<Neighbor>& nn,
+                     LocalQuadric& out);
+
 /// Per-point local surface of a cloud: unit normal, principal directions and curvatures, from a
 /// quadric fit over the k nearest neighbours. Normals are oriented consistently only locally.
 struct LocalSurface {
