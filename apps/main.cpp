@@ -40,6 +40,7 @@ struct Options {
   bool quiet = false, json = false, align = false, relative = false, plan = false;
   double sigma = 0.0;
   long long count = 0;
+  TileSettings tiles;
 };
 
 void add_config_options(CLI::App* cmd, Options& o) {
@@ -82,7 +83,8 @@ int run_denoise(const Options& o) {
       line->update(stage, done, total);
     };
   }
-  Points out = denoise(config, cloud, o.threads, &summary, on_stage, on_progress);
+  if (o.tiles.size > 0.0 && !o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
+  Points out = denoise(config, cloud, o.threads, &summary, on_stage, on_progress, o.tiles);
   if (progress) progress->clear();
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);
@@ -197,6 +199,12 @@ int main(int argc, char** argv) {
       ->each([&](const std::string&) { o.seed_given = true; });
   denoise->add_option("--save-stages", o.save_stages,
                       "also write each intermediate estimate to PREFIX.STAGE.ply (pcsd: pilot, phase1)");
+  denoise->add_option("--tile-size", o.tiles.size,
+                      "denoise in cubic tiles of this side (model units), each with a halo wide enough that the "
+                      "output is that of one run (pcsd: needs sampling.block > 0)")
+      ->check(CLI::PositiveNumber);
+  denoise->add_option("--tile-halo", o.tiles.halo, "halo around each tile (model units; default: the method's reach)")
+      ->check(CLI::PositiveNumber);
   denoise->add_flag("--quiet", o.quiet, "print nothing on success");
   denoise->add_flag("--json", o.json, "print the run summary as JSON on stdout");
 

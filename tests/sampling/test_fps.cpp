@@ -74,3 +74,38 @@ TEST_CASE("FPS by coverage: every point lies in the requested number of patches"
     CHECK(seeds.size() <= (m == 1 ? 4.0 : 2.0) * minimum);
   }
 }
+
+TEST_CASE("FPS by blocks: every point is covered, and a block's seeds do not depend on points far from it", "[sampling]") {
+  const Points p = test::plane(4000, 2.0, 5);
+  const KdTree tree(p);
+  FarthestPointSampler::Params params;
+  params.block = 4.0;
+  const double r0 = 0.08;
+  const auto seeds = run_fps(p, tree, params, r0);
+  std::vector<int> cover(p.size(), 0);
+  std::vector<Neighbor> nn;
+  for (const Index s : seeds) {
+    tree.radius(p[s], r0, nn);
+    for (const auto& q : nn) ++cover[q.index];
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    tree.radius(p[i], r0, nn);
+    REQUIRE(cover[i] >= std::min<int>(3, static_cast<int>(nn.size())));
+  }
+  // Keep the points with x < 0.4 (in the cloud's order): the blocks with x < 0.32 − r0 lie whole, with r0
+  // around them, inside the part, and must get the same seeds in the same order.
+  Points part;
+  std::vector<Index> original;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i].x() < 0.4) part.push_back(p[i]), original.push_back(static_cast<Index>(i));
+  const KdTree part_tree(part);
+  const double block = params.block * r0;
+  auto inside = [&](const Vec3& x) { return std::floor(x.x() / block) * block + block + r0 < 0.4; };
+  std::vector<Index> expected, got;
+  for (const Index s : seeds)
+    if (inside(p[s])) expected.push_back(s);
+  for (const Index s : run_fps(part, part_tree, params, r0))
+    if (inside(part[s])) got.push_back(original[s]);
+  REQUIRE(expected.size() > 20);
+  CHECK(got == expected);
+}

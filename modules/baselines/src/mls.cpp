@@ -80,19 +80,36 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
 
 }  // namespace
 
+double MlsDenoiser::radius(double spacing, double sigma) const {
+  if (params_.radius_units == "absolute") return params_.radius;
+  // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3); the constant was
+  // fitted over eight CGAL models and four noise levels (log residual ±0.2).
+  if (params_.radius_units == "auto" && sigma > 0.0 && spacing > 0.0) return params_.radius * spacing * std::cbrt(sigma / spacing);
+  return params_.radius * spacing;
+}
+
+double MlsDenoiser::prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const {
+  if (params_.neighbourhood != "radius") {
+    why = "mls.neighbourhood: `knn` has no fixed reach; use `radius`";
+    return -1.0;
+  }
+  if (!(context.spacing > 0.0)) {
+    const KdTree tree(cloud.points);
+    context.spacing = median_spacing(cloud.points, tree, context.threads);
+  }
+  return params_.iterations * radius(context.spacing, context.sigma);
+}
+
 Points MlsDenoiser::denoise(const Cloud& noisy, const RunContext& context) const {
   Points current = noisy.points;
   if (current.size() < 3) return current;
-  double radius = params_.radius;
-  if (params_.radius_units != "absolute") {
+  double spacing = context.spacing;
+  if (params_.radius_units != "absolute" && !(spacing > 0.0)) {
     const KdTree tree(current);
-    const double spacing = median_spacing(current, tree, context.threads);
-    radius *= spacing;
-    // Error² ≈ bias (∝ h⁴) + variance (∝ σ² s² / h²) is smallest for h ∝ s (σ/s)^(1/3); the constant was
-    // fitted over eight CGAL models and four noise levels (log residual ±0.2).
-    if (params_.radius_units == "auto" && context.sigma > 0.0 && spacing > 0.0) radius *= std::cbrt(context.sigma / spacing);
-    if (context.summary) context.summary->set("mls.spacing", spacing);
+    spacing = median_spacing(current, tree, context.threads);
   }
+  if (context.summary && params_.radius_units != "absolute") context.summary->set("mls.spacing", spacing);
+  const double radius = this->radius(spacing, context.sigma);
   if (!(radius > 0.0)) return current;  // every point coincides: nothing to fit
   std::size_t unchanged = 0;
   {

@@ -115,7 +115,7 @@ Points Phase::run() {
   }
   if (group.preselect > 0 && group.max_group > 1) {
     StageTimer timer(summary, key("descriptors"));
-    descriptors_ = patch_descriptors(guide, tree_, r0_, ctx_.threads);
+    descriptors_ = patch_descriptors(guide, tree_, r0_, ctx_.threads, group.descriptor_scale == "cloud");
   }
   const auto sampler = st_.sampling.make();
 
@@ -238,8 +238,10 @@ GroupResult Phase::process(Index seed) const {
     if (settings.preselect > 0 && window.size() > static_cast<std::size_t>(settings.preselect)) {
       // Keep the candidates whose descriptor is nearest the reference's (ties: nearer, lower index).
       std::vector<std::pair<double, std::size_t>> order(window.size());
+      const PatchDescriptor scale =
+          settings.descriptor_scale == "window" ? window_scales(descriptors_, window) : PatchDescriptor{1, 1, 1, 1, 1};
       for (std::size_t k = 0; k < window.size(); ++k)
-        order[k] = {descriptor_distance2(descriptors_[seed], descriptors_[window[k].index]), k};
+        order[k] = {descriptor_distance2(descriptors_[seed], descriptors_[window[k].index], scale), k};
       std::partial_sort(order.begin(), order.begin() + settings.preselect, order.end());
       std::vector<Neighbor> kept;
       for (int k = 0; k < settings.preselect; ++k) kept.push_back(window[order[static_cast<std::size_t>(k)].second]);
@@ -415,6 +417,25 @@ GroupResult Phase::process(Index seed) const {
 
 CollaborativeDenoiser::CollaborativeDenoiser(CollaborativeParams params) : params_(std::move(params)) {}
 
+double CollaborativeDenoiser::subset_fraction(double spacing, double sigma, std::size_t points) const {
+  if (!(params_.pipeline.thin > 0.0) || !(sigma > 0.0)) return 1.0;
+  const double total = static_cast<double>(points);
+  const double keep = std::max(std::pow(spacing / (params_.pipeline.thin * sigma), 2),
+                               static_cast<double>(params_.pipeline.thin_min_points) / total);
+  return keep < 1.0 && keep * total > 4 * kProjectionPoints ? keep : 1.0;
+}
+
+std::vector<Index> CollaborativeDenoiser::subset(const Cloud& cloud, double keep, std::uint64_t seed) {
+  // A random subset, not an even (Poisson-disk) one: in the noise's slab the points far from the
+  // surface have the fewest neighbours, so a spacing rule keeps them first (fandisk, 5·10⁴ samples at 2%:
+  // MSE 1.44e-4 against 8.7e-5 for a random subset). Drawn by each point's coordinates, so that a tile
+  // of the cloud keeps the same points.
+  std::vector<Index> chosen;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (point_uniform(seed ^ 0x7417, cloud.points[i]) < keep) chosen.push_back(static_cast<Index>(i));
+  return chosen;
+}
+
 Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& context) const {
   RunContext ctx = context;
   if (!(ctx.sigma > 0.0)) {
@@ -424,8 +445,8 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
     if (ctx.summary) ctx.summary->set("sigma_estimated", ctx.sigma);
   }
   if (!(ctx.sigma > 0.0)) return noisy.points;  // no measurable noise (or a degenerate cloud): nothing to do
-  double spacing = 0.0;
-  {
+  double spacing = ctx.spacing;
+  if (!(spacing > 0.0)) {
     const KdTree tree(noisy.points);
     spacing = median_spacing(noisy.points, tree, ctx.threads);
   }
@@ -435,28 +456,17 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
   // subset at spacing thin·σ carries the surface; the other points only need their noise removed, which
   // projecting them onto the denoised subset does (the error is along the normal; eq. 11 measures no
   // tangential error).
-  const double keep =
-      params_.pipeline.thin > 0.0
-          ? std::max(std::pow(spacing / (params_.pipeline.thin * ctx.sigma), 2),
-                     static_cast<double>(params_.pipeline.thin_min_points) / static_cast<double>(noisy.size()))
-          : 1.0;
+  const double keep = subset_fraction(spacing, ctx.sigma, ctx.cloud_points ? ctx.cloud_points : noisy.size());
   if (keep >= 1.0) return run(noisy, ctx, spacing);
-  constexpr std::size_t kFitPoints = 16;  // points per projection fit: as many as a grown sparse patch holds
-  // A random subset, not an even (Poisson-disk) one: in the noise's slab the points far from the
-  // surface have the fewest neighbours, so a spacing rule keeps them first (fandisk, 5·10⁴ samples at 2%:
-  // MSE 1.44e-4 against 8.7e-5 for a random subset).
+  const std::vector<Index> chosen = subset(noisy, keep, ctx.seed);
+  if (chosen.size() < kProjectionPoints) return run(noisy, ctx, spacing);  // a tile too small to hold a subset
   Cloud subset;
-  std::vector<Index> chosen;
-  Rng rng(ctx.seed, 0x7417);
-  for (std::size_t i = 0; i < noisy.size(); ++i)
-    if (rng.uniform() < keep) {
-      chosen.push_back(static_cast<Index>(i));
-      subset.points.push_back(noisy.points[i]);
-      if (noisy.has_normals()) subset.normals.push_back(noisy.normals[i]);
-    }
-  if (chosen.size() <= 4 * kFitPoints) return run(noisy, ctx, spacing);
-  double subset_spacing = 0.0;
-  {
+  for (const Index i : chosen) {
+    subset.points.push_back(noisy.points[i]);
+    if (noisy.has_normals()) subset.normals.push_back(noisy.normals[i]);
+  }
+  double subset_spacing = ctx.subset_spacing;
+  if (!(subset_spacing > 0.0)) {
     const KdTree tree(subset.points);
     subset_spacing = median_spacing(subset.points, tree, ctx.threads);
   }
@@ -477,11 +487,76 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
         const Vec3& x = noisy.points[i];
         std::vector<Neighbor> nn;
         LocalQuadric q;
-        const Vec3 y = fit_knn_quadric(denoised, tree, x, kFitPoints, nn, q) ? q.project(x) : denoised[nn[0].index];
+        const Vec3 y = fit_knn_quadric(denoised, tree, x, kProjectionPoints, nn, q) ? q.project(x) : denoised[nn[0].index];
         out[i] = y.allFinite() ? y : denoised[nn[0].index];
       },
       256);
   return out;
+}
+
+double CollaborativeDenoiser::prepare_tiles(const Cloud& cloud, RunContext& ctx, std::string& why) const {
+  if (!(ctx.sigma > 0.0)) {
+    why = "tiled runs need σ (noise.sigma, or `auto` estimated on the whole cloud first)";
+    return -1.0;
+  }
+  if (!(ctx.spacing > 0.0)) {
+    const KdTree tree(cloud.points);
+    ctx.spacing = median_spacing(cloud.points, tree, ctx.threads);
+  }
+  ctx.cloud_points = cloud.size();
+  double s = ctx.spacing;  // the spacing the method runs at
+  double reach = 0.0;
+  Cloud working;
+  const double keep = subset_fraction(ctx.spacing, ctx.sigma, cloud.size());
+  const std::vector<Index> chosen = keep < 1.0 ? subset(cloud, keep, ctx.seed) : std::vector<Index>{};
+  if (chosen.size() >= kProjectionPoints) {
+    for (const Index i : chosen) working.points.push_back(cloud.points[i]);
+    const KdTree tree(working.points);
+    ctx.subset_spacing = s = median_spacing(working.points, tree, ctx.threads);
+    reach += 2.0 * std::sqrt(kProjectionPoints / 3.14159265358979323846) * s;  // the projection's fit
+  }
+  RunContext pilot_ctx = ctx;
+  pilot_ctx.spacing = s;
+  const double pilot = params_.pilot.make()->prepare_tiles(chosen.empty() ? cloud : working, pilot_ctx, why);
+  if (pilot < 0.0) {
+    why = "pilot (" + params_.pilot.type + "): " + why;
+    return -1.0;
+  }
+  reach += pilot;
+  // Sizes below that depend on the local density are taken at twice their value for an even sampling
+  // (W points lie within √(W/π) spacings); a cloud sparser than that in places needs a wider halo.
+  auto disc = [&](double points) { return 2.0 * std::sqrt(points / 3.14159265358979323846) * s; };
+  for (int k = 0; k < params_.pipeline.phases; ++k) {
+    const PhaseStages& st = params_.phases[static_cast<std::size_t>(k)];
+    const std::string where = "phase" + std::to_string(k + 1) + ".sampling";
+    const double block = st.sampling.type == "fps" ? st.sampling.params["block"].as<double>() : 0.0;
+    if (!(block > 0.0)) {
+      why = where + ": tiled runs need seeds that do not depend on the rest of the cloud: type fps with block > 0";
+      return -1.0;
+    }
+    if (st.sampling.params["count"].as<int>() > 0) {
+      why = where + ".block: blocks need coverage mode (sampling.count: 0), not a fixed count";
+      return -1.0;
+    }
+    if (st.similarity.common.preselect > 0 && st.similarity.common.max_group > 1 &&
+        st.similarity.common.descriptor_scale != "window") {
+      why = "phase" + std::to_string(k + 1) +
+            ".similarity.descriptor_scale: `cloud` standardises over the whole cloud; tiled runs need `window`";
+      return -1.0;
+    }
+    const double r0 = std::max(st.patch.radius * (st.patch.radius_units == "spacing" ? s : 1.0),
+                               st.patch.sparse == "grow" ? disc(st.patch.min_points) : 0.0);
+    const double window = disc(st.similarity.common.window);
+    const double surface = disc(32);  // the quadric fits of the matcher's surface model around each point
+    const double seed_to_point = window + r0;  // a group's estimates reach this far from its seed
+    // What a group reads around its seed (patches in its window and their surface fits), and what the
+    // seeds of its block read (its points and r0 around them).
+    const double reads = std::max(window + r0 + surface, block * r0 * std::sqrt(3.0) + r0);
+    // Positions move between stages (by less than r0 + 5σ: farther estimates are dropped), while tiles
+    // are cut on the input's.
+    reach += seed_to_point + reads + r0 + 5.0 * ctx.sigma;
+  }
+  return reach;
 }
 
 Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, double spacing) const {
@@ -491,6 +566,7 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
     StageTimer timer(ctx.summary, "pilot");
     RunSummary pilot_summary;  // the pilot's own figures, kept apart from this run's
     RunContext pilot_ctx = ctx;
+    pilot_ctx.spacing = spacing;  // what the pilot would measure on `noisy`, or a tiled run's whole-cloud figure
     pilot_ctx.summary = ctx.summary ? &pilot_summary : nullptr;
     const auto denoiser = params_.pilot.make();
     if (!denoiser->keeps_points())

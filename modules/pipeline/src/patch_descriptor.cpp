@@ -8,7 +8,27 @@
 
 namespace pcsd {
 
-std::vector<PatchDescriptor> patch_descriptors(const Points& points, const KdTree& tree, double r0, int threads) {
+namespace {
+double inverse_mad(std::vector<double> v) {
+  const double m = median(v);
+  for (double& x : v) x = std::abs(x - m);
+  const double mad = median(std::move(v));
+  return mad > 0.0 ? 1.0 / mad : 1.0;
+}
+}  // namespace
+
+PatchDescriptor window_scales(const std::vector<PatchDescriptor>& descriptors, const std::vector<Neighbor>& window) {
+  PatchDescriptor scale;
+  std::vector<double> v(window.size());
+  for (std::size_t k = 0; k < scale.size(); ++k) {
+    for (std::size_t j = 0; j < window.size(); ++j) v[j] = descriptors[window[j].index][k];
+    scale[k] = inverse_mad(v);
+  }
+  return scale;
+}
+
+std::vector<PatchDescriptor> patch_descriptors(const Points& points, const KdTree& tree, double r0, int threads,
+                                               bool standardise) {
   std::vector<PatchDescriptor> d(points.size(), PatchDescriptor{});
   parallel_for(
       points.size(), threads,
@@ -30,14 +50,12 @@ std::vector<PatchDescriptor> patch_descriptors(const Points& points, const KdTre
         d[i] = {std::abs(0.5 * (k1 + k2)) * r0, k1 * k2 * r0 * r0, ev(1) / l1, ev(2) / l1, rms / r0};
       },
       256);
+  if (!standardise) return d;
   // Robust standardisation: each dimension over its median absolute deviation.
   for (std::size_t k = 0; k < 5; ++k) {
     std::vector<double> v(d.size());
     for (std::size_t i = 0; i < d.size(); ++i) v[i] = d[i][k];
-    const double m = median(v);
-    for (double& x : v) x = std::abs(x - m);
-    const double mad = median(v);
-    const double scale = mad > 0.0 ? 1.0 / mad : 1.0;
+    const double scale = inverse_mad(std::move(v));
     for (auto& x : d) x[k] *= scale;
   }
   return d;

@@ -64,7 +64,7 @@ std::unique_ptr<Denoiser> RunConfig::make_denoiser() const {
 
 Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
                std::function<void(const std::string&, const Points&)> on_stage,
-               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress) {
+               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress, const TileSettings& tiles) {
   // Every method runs on the cloud moved to its bounding-box centre: a scan in survey coordinates
   // (10⁶ units from the origin) would otherwise lose most of its digits in second-moment sums, and the
   // result would depend on where the cloud happens to sit.
@@ -97,7 +97,7 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
   const auto denoiser = config.make_denoiser();
   {
     StageTimer timer(summary, "total");
-    out = denoiser->denoise(centred, ctx);
+    out = tiles.size > 0.0 ? denoise_tiled(*denoiser, centred, ctx, tiles) : denoiser->denoise(centred, ctx);
   }
   PCSD_CHECK(!denoiser->keeps_points() || out.size() == cloud.size(), "a denoiser must return one point per input point");
   // The last line of defence, whatever the method (a baseline may emit NaN or far-away points): a point

@@ -41,6 +41,10 @@ class MlsDenoiser : public Denoiser {
   };
   explicit MlsDenoiser(const Params& params) : params_(params) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  /// iterations × the radius: each projection reads the points within the radius.
+  double prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const override;
+  /// The fit radius in model units for a cloud of this spacing (σ: context.sigma, 0 if unknown).
+  double radius(double spacing, double sigma) const;
 
  private:
   Params params_;

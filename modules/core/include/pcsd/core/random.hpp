@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace pcsd {
 
@@ -76,5 +77,26 @@ class Rng {
   double spare_ = 0.0;
   bool has_spare_ = false;
 };
+
+/// A random number drawn by a point's coordinates (and the run's seed) rather than by its place in the
+/// cloud: the same wherever the point sits in whichever tile, which is what makes random choices
+/// tile-invariant. splitmix64's finaliser over the coordinates' bit patterns.
+inline std::uint64_t point_hash(std::uint64_t seed, const Vec3& p) {
+  std::uint64_t h = seed ^ 0x243F6A8885A308D3ULL;
+  for (int d = 0; d < 3; ++d) {
+    std::uint64_t bits;
+    const double c = p[d] == 0.0 ? 0.0 : p[d];  // −0 and +0 are the same coordinate
+    std::memcpy(&bits, &c, sizeof bits);
+    h += bits + 0x9E3779B97F4A7C15ULL;
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+    h ^= h >> 31;
+  }
+  return h;
+}
+/// point_hash as a uniform number in [0, 1).
+inline double point_uniform(std::uint64_t seed, const Vec3& p) {
+  return static_cast<double>(point_hash(seed, p) >> 11) * 0x1.0p-53;
+}
 
 }  // namespace pcsd

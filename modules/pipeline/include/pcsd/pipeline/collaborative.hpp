@@ -70,6 +70,7 @@ struct GroupSettings {
   std::string mu_units = "sigma";
   int max_group = 16;
   int preselect = 32;
+  std::string descriptor_scale = "cloud";
   template <class V>
   void visit(V& v) {
     using namespace config;
@@ -78,6 +79,10 @@ struct GroupSettings {
       "if > 0, only this many window candidates — those whose rotation-invariant patch descriptor (curvatures, "
       "PCA shape, fit residual) is closest to the reference's — are aligned by ICP",
       at_least(0));
+    v("descriptor_scale", descriptor_scale,
+      "what the descriptor's dimensions are standardised over (their median absolute deviation): the whole "
+      "`cloud`, or each group's `window` of candidates (the same in any tile that holds the window: tiled runs)",
+      one_of({"cloud", "window"}));
     v("mu", mu, "μ of eq. (2): members have patch distance < μ", positive());
     v("mu_units", mu_units, "`sigma`: μ × the noise σ; `absolute`: model units", one_of({"sigma", "absolute"}));
     v("max_group", max_group, "group size cap, best first (1 = no collaboration)", at_least(1));
@@ -146,12 +151,21 @@ class CollaborativeDenoiser : public Denoiser {
  public:
   explicit CollaborativeDenoiser(CollaborativeParams params);
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  /// Measures the spacings on the whole cloud; the reach adds up what each stage reads around a point
+  /// (the pilot's; per phase, the groups' windows and patches and the seeding blocks; the projection of a
+  /// dense cloud's other points). Needs seeds that do not depend on the rest of the cloud (sampling: fps
+  /// with block > 0).
+  double prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const override;
   /// Registers "pcsd" in registry<Denoiser>() (its parameters are sections, so it has a custom entry).
   static void register_denoiser();
 
  private:
   /// Pilot, phase I and phase II on `noisy`, whose noise σ (ctx.sigma) and spacing are known.
   Points run(const Cloud& noisy, const RunContext& ctx, double spacing) const;
+  /// The share of a cloud of `points` points at this spacing and σ that a dense cloud runs on (1: all).
+  double subset_fraction(double spacing, double sigma, std::size_t points) const;
+  static std::vector<Index> subset(const Cloud& cloud, double keep, std::uint64_t seed);
+  static constexpr std::size_t kProjectionPoints = 16;  ///< per projection fit: as many as a grown sparse patch
   CollaborativeParams params_;
 };
 

@@ -9,6 +9,7 @@
 /// Unknown keys anywhere are errors naming the key path.
 #include "pcsd/core/config.hpp"
 #include "pcsd/core/denoiser.hpp"
+#include "pcsd/pipeline/tiled.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -43,9 +44,11 @@ struct RunConfig {
 /// the summary). The method runs on the cloud moved to its bounding-box centre; every point it returns
 /// is finite and inside the input's bounding box grown by 5% of its largest side (+3σ), or else replaced by
 /// its input point and counted (`points_restored`). `on_stage` receives the method's intermediate estimates,
-/// `on_progress` its progress (see RunContext).
+/// `on_progress` its progress (see RunContext). With `tiles.size` > 0 the method runs tile by tile
+/// (denoise_tiled; intermediate estimates are then not reported).
 Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
                std::function<void(const std::string&, const Points&)> on_stage = {},
-               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {});
+               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {},
+               const TileSettings& tiles = {});
 
 }  // namespace pcsd

@@ -11,6 +11,7 @@ class FarthestPointSampler : public SeedSampler {
   struct Params {
     int count = 0;
     int coverage = 3;
+    double block = 0.0;
     template <class V>
     void visit(V& v) {
       using namespace config;
@@ -19,6 +20,10 @@ class FarthestPointSampler : public SeedSampler {
         "with count = 0: add seeds until every point lies in at least this many patches (or in as many as it "
         "has neighbours within r0)",
         between(1, 1000));
+      v("block", block,
+        "with count = 0 and block > 0: sample each cell of a grid of this size (× r0) on its own, so the "
+        "seeds do not depend on the rest of the cloud (what tiled runs need); 0 = one FPS over the cloud",
+        at_least(0.0));
     }
   };
   explicit FarthestPointSampler(const Params& params) : params_(params) {}

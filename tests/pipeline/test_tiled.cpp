@@ -1,0 +1,87 @@
+#include "pcsd/core/error.hpp"
+#include "pcsd/core/random.hpp"
+#include "pcsd/pipeline/run_config.hpp"
+#include "support/shapes.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+
+using namespace pcsd;
+
+namespace {
+/// A long tube (radius 0.6, length 40, along x): much longer than a tile's halo, so tiles see only part of it.
+Points tube(std::size_t n, std::uint64_t seed) {
+  Rng rng(seed);
+  Points p(n);
+  for (Vec3& x : p) {
+    const double t = 40.0 * rng.uniform(), a = 2 * 3.14159265358979323846 * rng.uniform();
+    x = Vec3(t, 0.6 * std::cos(a), 0.6 * std::sin(a));
+  }
+  return p;
+}
+/// Small groups and windows keep the reach (and so the halo) short; blocks make the seeding tile-invariant.
+RunConfig tiled_config(std::vector<std::string> sets) {
+  sets.insert(sets.begin(), {"similarity.window=24", "similarity.preselect=8", "similarity.max_group=4",
+                             "laplacian.eigenvectors=12", "sampling.block=2", "similarity.descriptor_scale=window"});
+  if (std::getenv("PCSD_TEST_QUICK")) sets.push_back("pipeline.phases=1");  // minutes under the sanitizers
+  return RunConfig::load("", sets);
+}
+std::size_t differing(const Points& a, const Points& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  return n;
+}
+}  // namespace
+
+TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the reach does not", "[pipeline][tiled]") {
+  const Cloud noisy{test::noisy(tube(std::getenv("PCSD_TEST_QUICK") ? 5000 : 8000, 21), 0.04, 22), {}};
+  const RunConfig config = tiled_config({"noise.sigma=0.04"});
+  const Points whole = denoise(config, noisy, 2, nullptr);
+  RunSummary summary;
+  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, TileSettings{6.0, 0.0});
+  INFO(summary.to_text());
+  const double halo = std::get<double>(*summary.find("tile.halo"));
+  const auto tiles = std::get<long long>(*summary.find("tiles"));
+  const auto processed = std::get<long long>(*summary.find("tile.points_processed"));
+  REQUIRE(tiles >= 6);
+  CHECK(halo < 12.0);  // a tile and its halo leave out part of the tube
+  CHECK(processed < tiles * static_cast<long long>(noisy.size()) * 3 / 4);
+  REQUIRE(tiled.size() == whole.size());
+  CHECK(differing(tiled, whole) == 0);
+  // The check can fail: a halo far below the reach changes points near the tiles' sides.
+  const Points narrow = denoise(config, noisy, 2, nullptr, {}, {}, TileSettings{6.0, 0.3});
+  CHECK(differing(narrow, whole) > 0);
+}
+
+TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipeline][tiled]") {
+  // σ ≈ 1.5 spacings: the run takes a random subset at spacing σ and projects the other points onto it.
+  if (std::getenv("PCSD_TEST_QUICK")) return;  // the sanitizer run has the test above
+  const Cloud noisy{test::noisy(tube(8000, 23), 0.2, 24), {}};
+  const RunConfig config = tiled_config({"noise.sigma=0.2", "pipeline.thin_min_points=500"});
+  RunSummary one, summary;
+  const Points whole = denoise(config, noisy, 2, &one);
+  REQUIRE(one.find("thin.points"));
+  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, TileSettings{8.0, 0.0});
+  INFO(summary.to_text());
+  CHECK(std::get<long long>(*summary.find("tiles")) >= 4);
+  CHECK(differing(tiled, whole) == 0);
+}
+
+TEST_CASE("methods and configs that cannot run tiled say why", "[pipeline][tiled]") {
+  const Cloud noisy{test::noisy(tube(600, 25), 0.04, 26), {}};
+  auto message = [&](std::vector<std::string> sets) {
+    try {
+      denoise(RunConfig::load("", sets), noisy, 1, nullptr, {}, {}, TileSettings{6.0, 0.0});
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message({"noise.sigma=0.04"}), Catch::Contains("block > 0"));
+  CHECK_THAT(message({"noise.sigma=0.04", "sampling.type=ess"}), Catch::Contains("fps with block > 0"));
+  CHECK_THAT(message({"noise.sigma=0.04", "method=bilateral"}), Catch::Contains("no bounded reach"));
+  CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2"}), Catch::Contains("descriptor_scale"));
+  CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "pilot.neighbourhood=knn"}), Catch::Contains("knn"));
+  CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "similarity.descriptor_scale=window", "sampling.count=50"}),
+             Catch::Contains("coverage mode"));
+}
