@@ -19,6 +19,7 @@ option(PCSD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 option(PCSD_WITH_PCL "Build the PCL baselines (pcl_mls; needs libpcl-dev)" OFF)
 option(PCSD_WITH_CGAL "Build the CGAL baselines (cgal_jet, cgal_bilateral, cgal_wlop; needs libcgal-dev)" OFF)
 option(PCSD_WITH_PYTHON "Build the pcsd Python module (needs pybind11-dev, python3-dev, python3-numpy)" OFF)
+option(PCSD_WITH_MPI "mpirun -np N pcsd denoise --tile-size L: ranks share the tiles (needs libopenmpi-dev)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)

@@ -1,5 +1,11 @@
 add_executable(pcsd main.cpp)
 target_link_libraries(pcsd PRIVATE pcsd::pipeline pcsd::metrics pcsd::experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
 pcsd_set_warnings(pcsd)
+if(PCSD_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(pcsd PRIVATE mpi.cpp)
+  target_link_libraries(pcsd PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(pcsd PRIVATE PCSD_WITH_MPI)
+endif()
 # Scripts and docs rely on build/pcsd.
 set_target_properties(pcsd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

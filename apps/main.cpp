@@ -9,6 +9,9 @@
 #include "pcsd/pipeline/run_config.hpp"
 
 #include "progress.hpp"
+#ifdef PCSD_WITH_MPI
+#include "mpi.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -57,8 +60,74 @@ std::vector<std::string> assignments(const Options& o) {
   return all;
 }
 
+void print_error(const std::string& message);
+#ifdef PCSD_WITH_MPI
+const cli::Mpi* g_mpi = nullptr;
+
+/// Under mpirun: rank 0 reads the cloud and sends it to every rank, each rank runs its tiles, rank 0
+/// gathers the points and writes the output. A failure on any rank stops every rank, and only the lowest
+/// failing rank prints its error.
+int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi& mpi) {
+  if (!(o.tiles.size > 0.0)) throw UsageError("mpirun: give --tile-size (each rank runs its share of the tiles)");
+  if (!o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
+  Cloud cloud;
+  std::string message;
+  int code = 0, reporter = 0;
+  auto attempt = [&](const auto& step) {
+    try {
+      step();
+    } catch (const ConfigError& e) {
+      code = kExitUsage, message = e.what();
+    } catch (const UsageError& e) {
+      code = kExitUsage, message = e.what();
+    } catch (const InputError& e) {
+      code = kExitInput, message = e.what();
+    } catch (const std::bad_alloc&) {
+      code = kExitInternal, message = "out of memory";
+    } catch (const std::exception& e) {
+      code = kExitInternal, message = std::string("internal error: ") + e.what();
+    }
+    if (mpi.agree(code, message, reporter) == 0) return true;
+    if (mpi.rank() == reporter) print_error(message);
+    return false;
+  };
+  if (!attempt([&] {
+        if (mpi.rank() != 0) return;
+        cloud = io::read_cloud(o.input);
+        io::check_output_path(o.output);
+      }))
+    return code;
+  mpi.broadcast(cloud);
+  RunSummary summary;
+  summary.set("input", o.input);
+  summary.set("points", static_cast<long long>(cloud.size()));
+  summary.set("method", config.method);
+  summary.set("ranks", static_cast<long long>(mpi.size()));
+  summary.set("threads", static_cast<long long>(o.threads));
+  TileSettings tiles = o.tiles;
+  std::vector<char> computed;
+  tiles.rank = mpi.rank(), tiles.ranks = mpi.size(), tiles.computed = &computed;
+  Points out;
+  if (!attempt([&] { out = denoise(config, cloud, o.threads, &summary, {}, {}, tiles); })) return code;
+  mpi.gather(out, computed);
+  if (!attempt([&] {
+        if (mpi.rank() != 0) return;
+        io::write_cloud(o.output, Cloud{std::move(out), {}});
+      }))
+    return code;
+  if (mpi.rank() != 0) return 0;
+  summary.set("output", o.output);
+  if (o.json) fmt::print("{}", summary.to_json());
+  else if (!o.quiet) fmt::print(stderr, "{}", summary.to_text());
+  return 0;
+}
+#endif
+
 int run_denoise(const Options& o) {
   const RunConfig config = RunConfig::load(o.config_file, assignments(o));
+#ifdef PCSD_WITH_MPI
+  if (g_mpi && g_mpi->size() > 1) return run_denoise_ranks(o, config, *g_mpi);
+#endif
   const Cloud cloud = io::read_cloud(o.input);
   io::check_output_path(o.output);
   std::function<void(const std::string&, const Points&)> on_stage;
@@ -173,17 +242,29 @@ int run_methods() {
   return 0;
 }
 
-int error(int code, const std::string& message) {
+void print_error(const std::string& message) {
   std::string line = message;
   for (char& c : line)
     if (c == '\n') c = ' ';
   fmt::print(stderr, "pcsd: error: {}\n", line);
+}
+
+int error(int code, const std::string& message) {
+#ifdef PCSD_WITH_MPI
+  // Under mpirun every rank reaches the same error here (same arguments, same config): rank 0 reports it.
+  if (g_mpi && g_mpi->rank() != 0) return code;
+#endif
+  print_error(message);
   return code;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef PCSD_WITH_MPI
+  const cli::Mpi mpi(argc, argv);
+  g_mpi = &mpi;
+#endif
   Options o;
   CLI::App app{"pcsd: patch-collaborative spectral point-cloud denoising (Rosman, Dubrovina, Kimmel 2013)"};
   app.require_subcommand(1);

@@ -18,4 +18,7 @@ set_target_properties(pcsd_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 catch_discover_tests(pcsd_tests)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)
+if(PCSD_WITH_MPI)
+  add_test(NAME mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)
+endif()
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)

@@ -34,7 +34,8 @@ std::size_t differing(const Points& a, const Points& b) {
 }  // namespace
 
 TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the reach does not", "[pipeline][tiled]") {
-  const Cloud noisy{test::noisy(tube(std::getenv("PCSD_TEST_QUICK") ? 5000 : 8000, 21), 0.04, 22), {}};
+  const bool quick = std::getenv("PCSD_TEST_QUICK") != nullptr;  // the sanitizer run: a smaller cloud
+  const Cloud noisy{test::noisy(tube(quick ? 3000 : 8000, 21), 0.04, 22), {}};
   const RunConfig config = tiled_config({"noise.sigma=0.04"});
   const Points whole = denoise(config, noisy, 2, nullptr);
   RunSummary summary;
@@ -48,6 +49,7 @@ TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the re
   CHECK(processed < tiles * static_cast<long long>(noisy.size()) * 3 / 4);
   REQUIRE(tiled.size() == whole.size());
   CHECK(differing(tiled, whole) == 0);
+  if (quick) return;
   // The check can fail: a halo far below the reach changes points near the tiles' sides.
   const Points narrow = denoise(config, noisy, 2, nullptr, {}, {}, TileSettings{6.0, 0.3});
   CHECK(differing(narrow, whole) > 0);

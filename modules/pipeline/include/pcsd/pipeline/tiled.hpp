@@ -6,11 +6,19 @@
 /// untiled one with the same config.
 #include "pcsd/core/denoiser.hpp"
 
+#include <vector>
+
 namespace pcsd {
 
 struct TileSettings {
   double size = 0.0;  ///< tile side, model units (> 0)
   double halo = 0.0;  ///< halo width, model units; 0 = the method's reach
+  /// Runs split over processes (MPI ranks): each runs the tiles assigned to `rank` of `ranks`, balanced by
+  /// the points they run (largest first, each to the least loaded rank). Points of other ranks' tiles come
+  /// back as their input, and `computed` (if given) marks this rank's points with 1.
+  int rank = 0;
+  int ranks = 1;
+  std::vector<char>* computed = nullptr;
 };
 
 /// Denoises `cloud` tile by tile (σ must be in `context`). Records `tiles`, `tile.size`, `tile.halo` and
