@@ -515,6 +515,10 @@ double CollaborativeDenoiser::prepare_tiles(const Cloud& cloud, RunContext& ctx,
     ctx.subset_spacing = s = median_spacing(working.points, tree, ctx.threads);
     reach += 2.0 * std::sqrt(kProjectionPoints / 3.14159265358979323846) * s;  // the projection's fit
   }
+  if (params_.pilot.type == "pcsd") {
+    why = "pilot.type: a pcsd pilot does not run tiled; use mls";
+    return -1.0;
+  }
   RunContext pilot_ctx = ctx;
   pilot_ctx.spacing = s;
   const double pilot = params_.pilot.make()->prepare_tiles(chosen.empty() ? cloud : working, pilot_ctx, why);
@@ -567,6 +571,7 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
     RunSummary pilot_summary;  // the pilot's own figures, kept apart from this run's
     RunContext pilot_ctx = ctx;
     pilot_ctx.spacing = spacing;  // what the pilot would measure on `noisy`, or a tiled run's whole-cloud figure
+    pilot_ctx.subset_spacing = 0.0, pilot_ctx.cloud_points = 0;  // this run's, not the pilot's
     pilot_ctx.summary = ctx.summary ? &pilot_summary : nullptr;
     const auto denoiser = params_.pilot.make();
     if (!denoiser->keeps_points())
