@@ -101,6 +101,7 @@ CASE="a folder as the config" expect 2 "not a regular file" "$out" -- "$PCSD" de
 CASE="--threads 0" expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads 0
 CASE="--threads many" expect 2 "--threads" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --threads many
 CASE="--tile-size negative" expect 2 "--tile-size" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size -1
+CASE="--tile-size too small" expect 2 "tile size: 1e-300 is too small" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1e-300 --config "$(dirname "$0")/../../configs/tiled.yaml"
 CASE="--tile-size with a global seeding" expect 2 "sampling: tiled runs need" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1
 CASE="--tile-size with --save-stages" expect 2 "--save-stages" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1 --save-stages "$T/st"
 CASE="noise --sigma -1" expect 2 "--sigma must be a positive number" "$out" -- "$PCSD" noise "$T/n.ply" -o "$out" --sigma -1

@@ -4,6 +4,8 @@
 #include "pcsd/core/geometry.hpp"
 #include "pcsd/core/summary.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,6 +28,10 @@ Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunCont
 
   using Cell = std::array<long long, 3>;
   const BoundingBox box = BoundingBox::of(cloud.points);
+  constexpr double kMaxCells = 1e6;  // per axis, and halo cells per side: beyond it the cell indices overflow
+  if (!box.empty() && (box.largest_side() / tiles.size > kMaxCells || halo / tiles.size > kMaxCells))
+    throw ConfigError(fmt::format("tile size: {} is too small for this cloud (largest side {}, halo {})", tiles.size,
+                                  box.largest_side(), halo));
   auto cell_of = [&](const Vec3& p) {
     Cell c;
     for (int d = 0; d < 3; ++d) c[static_cast<std::size_t>(d)] = static_cast<long long>(std::floor((p[d] - box.min[d]) / tiles.size));
