@@ -61,6 +61,16 @@ std::vector<std::string> assignments(const Options& o) {
 }
 
 void print_error(const std::string& message);
+
+RunSummary run_summary(const Options& o, const RunConfig& config, const Cloud& cloud) {
+  RunSummary summary;
+  summary.set("input", o.input);
+  summary.set("points", static_cast<long long>(cloud.size()));
+  summary.set("method", config.method);
+  summary.set("threads", static_cast<long long>(o.threads));
+  return summary;
+}
+
 #ifdef PCSD_WITH_MPI
 const cli::Mpi* g_mpi = nullptr;
 
@@ -69,7 +79,6 @@ const cli::Mpi* g_mpi = nullptr;
 /// failing rank prints its error.
 int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi& mpi) {
   if (!(o.tiles.size > 0.0)) throw UsageError("mpirun: give --tile-size (each rank runs its share of the tiles)");
-  if (!o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
   Cloud cloud;
   std::string message;
   int code = 0, reporter = 0;
@@ -98,12 +107,8 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
       }))
     return code;
   mpi.broadcast(cloud);
-  RunSummary summary;
-  summary.set("input", o.input);
-  summary.set("points", static_cast<long long>(cloud.size()));
-  summary.set("method", config.method);
+  RunSummary summary = run_summary(o, config, cloud);
   summary.set("ranks", static_cast<long long>(mpi.size()));
-  summary.set("threads", static_cast<long long>(o.threads));
   TileSettings tiles = o.tiles;
   std::vector<char> computed;
   tiles.rank = mpi.rank(), tiles.ranks = mpi.size(), tiles.computed = &computed;
@@ -125,6 +130,7 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
 
 int run_denoise(const Options& o) {
   const RunConfig config = RunConfig::load(o.config_file, assignments(o));
+  if (o.tiles.size > 0.0 && !o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
 #ifdef PCSD_WITH_MPI
   if (g_mpi && g_mpi->size() > 1) return run_denoise_ranks(o, config, *g_mpi);
 #endif
@@ -138,11 +144,7 @@ int run_denoise(const Options& o) {
       io::write_cloud(o.save_stages + "." + stage + ".ply", Cloud{estimate, {}});
     };
   }
-  RunSummary summary;
-  summary.set("input", o.input);
-  summary.set("points", static_cast<long long>(cloud.size()));
-  summary.set("method", config.method);
-  summary.set("threads", static_cast<long long>(o.threads));
+  RunSummary summary = run_summary(o, config, cloud);
   // Progress only where someone watches: a terminal, and not --quiet.
   std::unique_ptr<cli::ProgressLine> progress;
   std::function<void(const std::string&, std::size_t, std::size_t)> on_progress;
@@ -152,7 +154,6 @@ int run_denoise(const Options& o) {
       line->update(stage, done, total);
     };
   }
-  if (o.tiles.size > 0.0 && !o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
   Points out = denoise(config, cloud, o.threads, &summary, on_stage, on_progress, o.tiles);
   if (progress) progress->clear();
   io::write_cloud(o.output, Cloud{std::move(out), {}});

@@ -16,6 +16,13 @@ class Rng {
     std::uint64_t x = seed ^ (0x9E3779B97F4A7C15ULL * (stream + 1));
     for (auto& s : s_) s = splitmix(x);
   }
+  /// splitmix64 (Vigna): advances x and returns a well-mixed 64-bit value of it.
+  static std::uint64_t splitmix(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
   std::uint64_t next() {
     const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
     const std::uint64_t t = s_[1] << 17;
@@ -67,12 +74,6 @@ class Rng {
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  static std::uint64_t splitmix(std::uint64_t& x) {
-    std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
   std::uint64_t s_[4];
   double spare_ = 0.0;
   bool has_spare_ = false;
@@ -80,17 +81,15 @@ class Rng {
 
 /// A random number drawn by a point's coordinates (and the run's seed) rather than by its place in the
 /// cloud: the same wherever the point sits in whichever tile, which is what makes random choices
-/// tile-invariant. splitmix64's finaliser over the coordinates' bit patterns.
+/// tile-invariant. splitmix64 chained over the coordinates' bit patterns.
 inline std::uint64_t point_hash(std::uint64_t seed, const Vec3& p) {
   std::uint64_t h = seed ^ 0x243F6A8885A308D3ULL;
   for (int d = 0; d < 3; ++d) {
     std::uint64_t bits;
     const double c = p[d] == 0.0 ? 0.0 : p[d];  // −0 and +0 are the same coordinate
     std::memcpy(&bits, &c, sizeof bits);
-    h += bits + 0x9E3779B97F4A7C15ULL;
-    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-    h ^= h >> 31;
+    std::uint64_t x = h + bits;
+    h = Rng::splitmix(x);
   }
   return h;
 }
