@@ -16,9 +16,9 @@ with open(sys.argv[1], "w") as f:
         z = 0.5 * math.sin(x / 4) + 0.3 * math.cos(1.2 * y)
         f.write("%.9f %.9f %.9f\n" % tuple(c + random.gauss(0, 0.03) for c in (x, y, z)))
 PY
-# configs/tiled.yaml with small groups and windows and one phase, to keep the test short.
-conf=(--config "$(dirname "$0")/../../configs/tiled.yaml" --set similarity.window=24 --set similarity.preselect=8
-      --set similarity.max_group=4 --set laplacian.eigenvectors=12 --set pipeline.phases=1)
+# configs/tiled.yaml with groups of two, small windows and one phase, to keep the test short (about 4 s a run).
+conf=(--config "$(dirname "$0")/../../configs/tiled.yaml" --set similarity.window=16 --set similarity.preselect=4
+      --set similarity.max_group=2 --set laplacian.eigenvectors=6 --set pipeline.phases=1)
 "$PCSD" denoise "$T/strip.xyz" -o "$T/one.ply" "${conf[@]}" --threads 2 --quiet || fail "single-process run failed"
 for np in 2 3; do
   mpirun -np $np "$PCSD" denoise "$T/strip.xyz" -o "$T/np$np.ply" "${conf[@]}" --threads 1 --tile-size 20 --json \

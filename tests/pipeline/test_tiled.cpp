@@ -59,13 +59,16 @@ TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipe
   // σ ≈ 1.5 spacings: the run takes a random subset at spacing σ and projects the other points onto it.
   if (std::getenv("PCSD_TEST_QUICK")) return;  // the sanitizer run has the test above
   const Cloud noisy{test::noisy(tube(8000, 23), 0.2, 24), {}};
-  const RunConfig config = tiled_config({"noise.sigma=0.2", "pipeline.thin_min_points=500"});
+  // One phase: the subset and the projection are what this case adds to the one above.
+  const RunConfig config = tiled_config({"noise.sigma=0.2", "pipeline.thin_min_points=500", "pipeline.phases=1"});
   RunSummary one, summary;
   const Points whole = denoise(config, noisy, 2, &one);
   REQUIRE(one.find("thin.points"));
   const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, TileSettings{8.0, 0.0});
   INFO(summary.to_text());
-  CHECK(std::get<long long>(*summary.find("tiles")) >= 4);
+  const auto tiles = std::get<long long>(*summary.find("tiles"));
+  CHECK(tiles >= 4);
+  CHECK(std::get<long long>(*summary.find("tile.points_processed")) < tiles * static_cast<long long>(noisy.size()) * 3 / 4);
   CHECK(differing(tiled, whole) == 0);
 }
 
