@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -106,15 +107,20 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         io::check_output_path(o.output);
       }))
     return code;
+  const auto start = std::chrono::steady_clock::now();
   mpi.broadcast(cloud);
   RunSummary summary = run_summary(o, config, cloud);
+  summary.add_time("mpi.broadcast", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   summary.set("ranks", static_cast<long long>(mpi.size()));
   TileSettings tiles = o.tiles;
   std::vector<char> computed;
   tiles.rank = mpi.rank(), tiles.ranks = mpi.size(), tiles.computed = &computed;
   Points out;
   if (!attempt([&] { out = denoise(config, cloud, o.threads, &summary, {}, {}, tiles); })) return code;
-  mpi.gather(out, computed);
+  {
+    StageTimer timer(&summary, "mpi.gather");
+    mpi.gather(out, computed);
+  }
   if (!attempt([&] {
         if (mpi.rank() != 0) return;
         io::write_cloud(o.output, Cloud{std::move(out), {}});

@@ -24,7 +24,7 @@ for np in 2 3; do
   mpirun -np $np "$PCSD" denoise "$T/strip.xyz" -o "$T/np$np.ply" "${conf[@]}" --threads 1 --tile-size 20 --json \
     >"$T/np$np.json" || fail "mpirun -np $np failed"
   cmp -s "$T/one.ply" "$T/np$np.ply" || fail "mpirun -np $np: output differs from the single-process run"
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['ranks'] == $np and d['tiles'] >= 5, d" \
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['ranks'] == $np and d['tiles'] >= 5 and d['time.mpi.broadcast'] >= 0 and d['time.tiles.run'] > 0, d" \
     "$T/np$np.json" || fail "mpirun -np $np: summary"
 done
 # --quiet: mpirun adds no lines of its own when a rank fails.

@@ -19,7 +19,11 @@ Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunCont
   PCSD_CHECK(tiles.ranks >= 1 && tiles.rank >= 0 && tiles.rank < tiles.ranks, "tile rank out of range");
   RunContext ctx = context;
   std::string why;
-  const double reach = denoiser.prepare_tiles(cloud, ctx, why);
+  double reach;
+  {
+    StageTimer timer(context.summary, "tiles.prepare");  // the whole-cloud figures: every rank measures them
+    reach = denoiser.prepare_tiles(cloud, ctx, why);
+  }
   if (reach < 0.0) throw ConfigError("tiled run: " + why);
   const double halo = tiles.halo > 0.0 ? tiles.halo : reach;
   ctx.summary = nullptr;  // the tiles' own figures would overwrite each other
@@ -92,6 +96,7 @@ Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunCont
   if (tiles.computed) tiles.computed->assign(cloud.size(), 0);
   const auto mine = static_cast<std::size_t>(std::count(assigned.begin(), assigned.end(), tiles.rank));
   std::size_t processed = 0, done = 0, t = 0;
+  StageTimer timer(context.summary, "tiles.run");
   for (const auto& [cell, own] : owned) {
     if (assigned[t++] != tiles.rank) continue;
     gather(cell, members);
