@@ -1,3 +1,4 @@
+#include "pcsd/core/geometry.hpp"
 #include "pcsd/core/io.hpp"
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/local_fit.hpp"
@@ -22,6 +23,11 @@ TEST_CASE("the noise estimate is within 20% on a sphere, a cube and a plane, fro
       const double estimate = estimate_noise_sigma(noisy, tree, 2);
       INFO("shape " << shape << " sigma " << sigma << " estimate " << estimate);
       CHECK(estimate == Approx(sigma).epsilon(0.2));
+      // A caller that has measured the spacing (pcsd denoise, which hands it on to the method) gets the
+      // same estimate; a different spacing moves it.
+      const double spacing = median_spacing(noisy, tree, 2);
+      CHECK(estimate_noise_sigma(noisy, tree, 2, kNoiseSamples, spacing) == estimate);
+      if (shape == 0 && sigma == 0.01) CHECK(estimate_noise_sigma(noisy, tree, 2, kNoiseSamples, 3 * spacing) != estimate);
     }
 }
 

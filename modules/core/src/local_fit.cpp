@@ -159,9 +159,10 @@ bool loo_residual(const Points& p, const std::vector<Index>& idx, const Vec3& x,
 
 }  // namespace
 
-double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples) {
+double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples,
+                            double spacing) {
   if (points.size() < 16) return 0.0;
-  const double spacing = median_spacing(points, tree, threads);
+  if (!(spacing > 0.0)) spacing = median_spacing(points, tree, threads);
   if (!(spacing > 0.0)) return 0.0;
   const std::size_t stride = std::max<std::size_t>(1, (points.size() + max_samples - 1) / max_samples);
   constexpr std::size_t kFitPoints = 40;      // points per local fit (the neighbourhood is thinned to this)

@@ -87,7 +87,10 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
     if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
     const KdTree tree(centred.points);
-    ctx.sigma = estimate_noise_sigma(centred.points, tree, threads);
+    // The estimator starts from the spacing, which the method measures too: measured once (at 10⁷
+    // points one pass over the cloud is a minute on one thread) and handed on.
+    ctx.spacing = median_spacing(centred.points, tree, threads);
+    ctx.sigma = estimate_noise_sigma(centred.points, tree, threads, kNoiseSamples, ctx.spacing);
     if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
   } else {
     ctx.sigma = config.noise.sigma.value;
