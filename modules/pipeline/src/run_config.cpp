@@ -87,8 +87,8 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
     if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
     const KdTree tree(centred.points);
-    // The estimator starts from the spacing, which the method measures too: measured once (at 10⁷
-    // points one pass over the cloud is a minute on one thread) and handed on.
+    // The estimator starts from the spacing, which the method (or a tiled run's plan) needs too: measured
+    // once and handed on (at 10⁷ points the pass took 168 s on one thread).
     ctx.spacing = median_spacing(centred.points, tree, threads);
     ctx.sigma = estimate_noise_sigma(centred.points, tree, threads, kNoiseSamples, ctx.spacing);
     if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
