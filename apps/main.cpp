@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -63,6 +64,28 @@ std::vector<std::string> assignments(const Options& o) {
 
 void print_error(const std::string& message);
 
+/// The exit code and the error line of an exception a command threw (rethrown here to be sorted).
+int classify(const std::exception_ptr& error, std::string& message) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const ConfigError& e) {
+    message = e.what();
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    message = e.what();
+    return kExitUsage;
+  } catch (const InputError& e) {
+    message = e.what();
+    return kExitInput;
+  } catch (const std::bad_alloc&) {
+    message = "out of memory";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    message = std::string("internal error: ") + e.what();
+    return kExitInternal;
+  }
+}
+
 RunSummary run_summary(const Options& o, const RunConfig& config, const Cloud& cloud) {
   RunSummary summary;
   summary.set("input", o.input);
@@ -86,16 +109,8 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
   auto attempt = [&](const auto& step) {
     try {
       step();
-    } catch (const ConfigError& e) {
-      code = kExitUsage, message = e.what();
-    } catch (const UsageError& e) {
-      code = kExitUsage, message = e.what();
-    } catch (const InputError& e) {
-      code = kExitInput, message = e.what();
-    } catch (const std::bad_alloc&) {
-      code = kExitInternal, message = "out of memory";
-    } catch (const std::exception& e) {
-      code = kExitInternal, message = std::string("internal error: ") + e.what();
+    } catch (...) {
+      code = classify(std::current_exception(), message);
     }
     if (mpi.agree(code, message, reporter) == 0) return true;
     if (mpi.rank() == reporter) print_error(message);
@@ -354,15 +369,9 @@ int main(int argc, char** argv) {
     if (methods->parsed()) return run_methods();
     if (experiment->parsed()) return run_experiment(o);
     return error(kExitUsage, "no command given (see pcsd --help)");
-  } catch (const ConfigError& e) {
-    return error(kExitUsage, e.what());
-  } catch (const UsageError& e) {
-    return error(kExitUsage, e.what());
-  } catch (const InputError& e) {
-    return error(kExitInput, e.what());
-  } catch (const std::bad_alloc&) {
-    return error(kExitInternal, "out of memory");
-  } catch (const std::exception& e) {
-    return error(kExitInternal, std::string("internal error: ") + e.what());
+  } catch (...) {
+    std::string message;
+    const int code = classify(std::current_exception(), message);
+    return error(code, message);
   }
 }

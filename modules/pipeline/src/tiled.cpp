@@ -73,7 +73,7 @@ Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunCont
   };
 
   // Which rank runs which tile: largest first, each to the least loaded rank (ties: the lower rank).
-  const int ranks = std::max(tiles.ranks, 1);
+  const int ranks = tiles.ranks;
   std::vector<int> assigned(owned.size(), 0);
   std::vector<Index> members;
   if (ranks > 1) {
