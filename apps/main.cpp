@@ -98,12 +98,12 @@ RunSummary run_summary(const Options& o, const RunConfig& config, const Cloud& c
 #ifdef PCSD_WITH_MPI
 const cli::Mpi* g_mpi = nullptr;
 
-/// Under mpirun: rank 0 reads the cloud and sends it to every rank, each rank runs its tiles, rank 0
-/// gathers the points and writes the output. A failure on any rank stops every rank, and only the lowest
-/// failing rank prints its error.
+/// Under mpirun: rank 0 reads the cloud, estimates σ and plans the tiles, and sends every other rank its
+/// tiles and only the points they read; each rank runs its tiles, rank 0 gathers the points and writes the
+/// output. A failure on any rank stops every rank, and only the lowest failing rank prints its error.
 int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi& mpi) {
   if (!(o.tiles.size > 0.0)) throw UsageError("mpirun: give --tile-size (each rank runs its share of the tiles)");
-  Cloud cloud;
+  const bool root = mpi.rank() == 0;
   std::string message;
   int code = 0, reporter = 0;
   auto attempt = [&](const auto& step) {
@@ -116,32 +116,82 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
     if (mpi.rank() == reporter) print_error(message);
     return false;
   };
+  RunSummary summary;
+  PreparedRun run;  // rank 0's
+  TilePlan plan;
+  std::chrono::steady_clock::time_point start;
   if (!attempt([&] {
-        if (mpi.rank() != 0) return;
-        cloud = io::read_cloud(o.input);
+        if (!root) return;
+        Cloud cloud = io::read_cloud(o.input);
         io::check_output_path(o.output);
+        summary = run_summary(o, config, cloud);
+        summary.set("ranks", static_cast<long long>(mpi.size()));
+        run = prepare_run(config, std::move(cloud), o.threads, &summary);
+        start = std::chrono::steady_clock::now();
+        TileSettings tiles = o.tiles;
+        tiles.ranks = mpi.size();
+        plan = plan_tiles(*run.denoiser, run.centred, run.context, tiles);
       }))
     return code;
-  const auto start = std::chrono::steady_clock::now();
-  mpi.broadcast(cloud);
-  RunSummary summary = run_summary(o, config, cloud);
-  summary.add_time("mpi.broadcast", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  summary.set("ranks", static_cast<long long>(mpi.size()));
-  TileSettings tiles = o.tiles;
-  std::vector<char> computed;
-  tiles.rank = mpi.rank(), tiles.ranks = mpi.size(), tiles.computed = &computed;
-  Points out;
-  if (!attempt([&] { out = denoise(config, cloud, o.threads, &summary, {}, {}, tiles); })) return code;
-  {
-    StageTimer timer(&summary, "mpi.gather");
-    mpi.gather(out, computed);
+  // The other ranks wait for their share; a failure while they wait can only stop them all.
+  TileWork work;
+  std::vector<Index> index;  // the cloud index of each point this rank holds (not rank 0, which holds all)
+  Cloud part;
+  try {
+    StageTimer timer(root ? &summary : nullptr, "mpi.scatter");
+    if (root) {
+      std::size_t sent = 0;
+      for (int r = 1; r < mpi.size(); ++r) {
+        const TileWork theirs = plan.work(r, &index);
+        mpi.send_work(r, theirs, index, run.centred);
+        sent += index.size();
+      }
+      summary.set("mpi.points_sent", static_cast<long long>(sent));
+      work = plan.work(0);
+      plan = TilePlan{};
+    } else {
+      mpi.receive_work(work, index, part);
+    }
+  } catch (...) {
+    classify(std::current_exception(), message);
+    print_error(fmt::format("rank {}: {}", mpi.rank(), message));
+    mpi.abort(kExitInternal);
   }
+  Points out;  // rank 0: the whole cloud's output; the others: their points'
   if (!attempt([&] {
-        if (mpi.rank() != 0) return;
-        io::write_cloud(o.output, Cloud{std::move(out), {}});
+        if (root) {
+          summary.set("tiles_this_rank", static_cast<long long>(work.owned.size()));
+          out.resize(run.centred.size());
+          run_tiles(*run.denoiser, work, run.centred, run.context, out);
+          return;
+        }
+        const auto denoiser = config.make_denoiser();
+        RunContext ctx;
+        ctx.threads = o.threads, ctx.seed = config.seed;
+        out.resize(part.size());
+        run_tiles(*denoiser, work, part, ctx, out);
       }))
     return code;
-  if (mpi.rank() != 0) return 0;
+  if (!attempt([&] {
+        StageTimer timer(root ? &summary : nullptr, "mpi.gather");
+        std::vector<Index> owned;  // the cloud index of each owned point, and (not rank 0) its output
+        Points values;
+        for (const auto& own : work.owned)
+          for (const Index i : own) {
+            owned.push_back(root ? i : index[i]);
+            if (!root) values.push_back(out[i]);
+          }
+        if (!root) out = Points{};
+        mpi.gather(out, owned, values);
+      }))
+    return code;
+  if (!attempt([&] {
+        if (!root) return;
+        summary.add_time("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        io::write_cloud(o.output, Cloud{finish_run(run, std::move(out)), {}});
+      }))
+    return code;
+  if (!root) return 0;
   summary.set("output", o.output);
   if (o.json) fmt::print("{}", summary.to_json());
   else if (!o.quiet) fmt::print(stderr, "{}", summary.to_text());
@@ -155,7 +205,7 @@ int run_denoise(const Options& o) {
 #ifdef PCSD_WITH_MPI
   if (g_mpi && g_mpi->size() > 1) return run_denoise_ranks(o, config, *g_mpi);
 #endif
-  const Cloud cloud = io::read_cloud(o.input);
+  Cloud cloud = io::read_cloud(o.input);
   io::check_output_path(o.output);
   std::function<void(const std::string&, const Points&)> on_stage;
   if (!o.save_stages.empty()) {
@@ -175,7 +225,7 @@ int run_denoise(const Options& o) {
       line->update(stage, done, total);
     };
   }
-  Points out = denoise(config, cloud, o.threads, &summary, on_stage, on_progress, o.tiles);
+  Points out = denoise(config, std::move(cloud), o.threads, &summary, on_stage, on_progress, o.tiles);
   if (progress) progress->clear();
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);

@@ -4,6 +4,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 
 namespace pcsd::cli {
@@ -12,6 +14,48 @@ bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
     if (std::getenv(v)) return true;
   return false;
+}
+
+// MPI counts are ints: arrays go in pieces below 2³¹ values. Both sides know the length beforehand.
+constexpr std::size_t kPiece = std::size_t{1} << 28;
+constexpr int kTag = 9;
+
+template <class T>
+void send(const T* data, std::size_t n, MPI_Datatype type, int to) {
+  for (std::size_t begin = 0; begin < n; begin += kPiece)
+    MPI_Send(data + begin, static_cast<int>(std::min(kPiece, n - begin)), type, to, kTag, MPI_COMM_WORLD);
+}
+template <class T>
+void receive(T* data, std::size_t n, MPI_Datatype type, int from) {
+  for (std::size_t begin = 0; begin < n; begin += kPiece)
+    MPI_Recv(data + begin, static_cast<int>(std::min(kPiece, n - begin)), type, from, kTag, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+}
+// Vec3 is three packed doubles.
+void send(const Points& p, int to) { send(reinterpret_cast<const double*>(p.data()), 3 * p.size(), MPI_DOUBLE, to); }
+void receive(Points& p, int from) { receive(reinterpret_cast<double*>(p.data()), 3 * p.size(), MPI_DOUBLE, from); }
+
+// Index lists of a tile each, as their lengths and then their concatenation.
+void send(const std::vector<std::vector<Index>>& lists, int to) {
+  std::vector<std::uint64_t> lengths;
+  std::vector<Index> all;
+  for (const auto& l : lists) lengths.push_back(l.size()), all.insert(all.end(), l.begin(), l.end());
+  send(lengths.data(), lengths.size(), MPI_UINT64_T, to);
+  send(all.data(), all.size(), MPI_UINT32_T, to);
+}
+void receive(std::vector<std::vector<Index>>& lists, std::size_t count, int from) {
+  std::vector<std::uint64_t> lengths(count);
+  receive(lengths.data(), count, MPI_UINT64_T, from);
+  std::uint64_t total = 0;
+  for (const auto n : lengths) total += n;
+  std::vector<Index> all(total);
+  receive(all.data(), all.size(), MPI_UINT32_T, from);
+  lists.assign(count, {});
+  std::size_t at = 0;
+  for (std::size_t t = 0; t < count; ++t) {
+    lists[t].assign(all.begin() + static_cast<std::ptrdiff_t>(at), all.begin() + static_cast<std::ptrdiff_t>(at + lengths[t]));
+    at += lengths[t];
+  }
 }
 }  // namespace
 
@@ -41,55 +85,90 @@ int Mpi::agree(int code, std::string& message, int& reporter) const {
   return code;
 }
 
-void Mpi::broadcast(Cloud& cloud) const {
-  if (size_ == 1) return;
-  unsigned long long sizes[2] = {cloud.points.size(), cloud.normals.size()};
-  MPI_Bcast(sizes, 2, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
-  cloud.points.resize(sizes[0]);
-  cloud.normals.resize(sizes[1]);
-  // Vec3 is three packed doubles; sent in pieces below 2³¹ values.
-  auto send = [](Points& p) {
-    constexpr std::size_t kPiece = std::size_t{1} << 28;
-    for (std::size_t begin = 0; begin < p.size(); begin += kPiece) {
-      const std::size_t n = std::min(kPiece, p.size() - begin);
-      MPI_Bcast(p[begin].data(), static_cast<int>(3 * n), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    }
-  };
-  send(cloud.points);
-  send(cloud.normals);
+void Mpi::abort(int code) const {
+  if (started_) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
 }
 
-void Mpi::gather(Points& points, const std::vector<char>& computed) const {
-  if (size_ == 1) return;
-  PCSD_CHECK(points.size() < (std::size_t{1} << 28), "an MPI run gathers fewer than 2^28 points");
-  std::vector<int> index;
-  std::vector<double> xyz;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (computed[i]) {
-      index.push_back(static_cast<int>(i));
-      xyz.insert(xyz.end(), {points[i].x(), points[i].y(), points[i].z()});
+void Mpi::send_work(int to, const TileWork& work, const std::vector<Index>& index, const Cloud& cloud) const {
+  const double figures[3] = {work.sigma, work.spacing, work.subset_spacing};
+  const std::uint64_t sizes[4] = {work.cloud_points, work.members.size(), index.size(), cloud.has_normals() ? 1u : 0u};
+  send(figures, 3, MPI_DOUBLE, to);
+  send(sizes, 4, MPI_UINT64_T, to);
+  send(work.members, to);
+  send(work.owned, to);
+  send(index.data(), index.size(), MPI_UINT32_T, to);
+  // The points go in pieces, so that rank 0 never holds a second copy of a rank's share.
+  Points piece;
+  auto send_points = [&](const Points& from) {
+    for (std::size_t begin = 0; begin < index.size(); begin += kPiece / 4) {
+      piece.clear();
+      for (std::size_t k = begin; k < std::min(index.size(), begin + kPiece / 4); ++k) piece.push_back(from[index[k]]);
+      send(piece, to);
     }
-  int count = static_cast<int>(index.size());
-  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  int total = 0;
-  for (int r = 0; r < size_; ++r) offsets[static_cast<std::size_t>(r)] = total, total += counts[static_cast<std::size_t>(r)];
-  std::vector<int> all_index(rank_ == 0 ? static_cast<std::size_t>(total) : 0);
-  MPI_Gatherv(index.data(), count, MPI_INT, all_index.data(), counts.data(), offsets.data(), MPI_INT, 0, MPI_COMM_WORLD);
-  for (int r = 0; r < size_; ++r) counts[static_cast<std::size_t>(r)] *= 3, offsets[static_cast<std::size_t>(r)] *= 3;
-  std::vector<double> all_xyz(rank_ == 0 ? 3 * static_cast<std::size_t>(total) : 0);
-  MPI_Gatherv(xyz.data(), 3 * count, MPI_DOUBLE, all_xyz.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
-              MPI_COMM_WORLD);
-  if (rank_ != 0) return;
-  PCSD_CHECK(static_cast<std::size_t>(total) == points.size(), "every point is computed by exactly one rank");
-  std::vector<char> seen(points.size(), 0);
-  for (int k = 0; k < total; ++k) {
-    const auto i = static_cast<std::size_t>(all_index[static_cast<std::size_t>(k)]);
-    PCSD_CHECK(!seen[i], "a point was computed by two ranks");
-    seen[i] = 1;
-    points[i] = Vec3(all_xyz[3 * static_cast<std::size_t>(k)], all_xyz[3 * static_cast<std::size_t>(k) + 1],
-                     all_xyz[3 * static_cast<std::size_t>(k) + 2]);
+  };
+  send_points(cloud.points);
+  if (cloud.has_normals()) send_points(cloud.normals);
+}
+
+void Mpi::receive_work(TileWork& work, std::vector<Index>& index, Cloud& points) const {
+  double figures[3];
+  std::uint64_t sizes[4];
+  receive(figures, 3, MPI_DOUBLE, 0);
+  receive(sizes, 4, MPI_UINT64_T, 0);
+  work.sigma = figures[0], work.spacing = figures[1], work.subset_spacing = figures[2];
+  work.cloud_points = sizes[0];
+  receive(work.members, sizes[1], 0);
+  receive(work.owned, sizes[1], 0);
+  index.resize(sizes[2]);
+  receive(index.data(), index.size(), MPI_UINT32_T, 0);
+  auto receive_points = [&](Points& into) {
+    into.resize(index.size());
+    for (std::size_t begin = 0; begin < index.size(); begin += kPiece / 4) {
+      Points piece(std::min(index.size(), begin + kPiece / 4) - begin);
+      receive(piece, 0);
+      std::copy(piece.begin(), piece.end(), into.begin() + static_cast<std::ptrdiff_t>(begin));
+    }
+  };
+  receive_points(points.points);
+  points.normals.clear();
+  if (sizes[3]) receive_points(points.normals);
+}
+
+void Mpi::gather(Points& out, const std::vector<Index>& index, const Points& values) const {
+  if (rank_ != 0) {
+    PCSD_CHECK(index.size() == values.size(), "one cloud index per gathered point");
+    const std::uint64_t count = index.size();
+    send(&count, 1, MPI_UINT64_T, 0);
+    send(index.data(), index.size(), MPI_UINT32_T, 0);
+    send(values, 0);
+    return;
   }
+  std::vector<char> seen(out.size(), 0);
+  std::size_t placed = 0, twice = 0;
+  auto place = [&](const std::vector<Index>& at, const Points* v) {
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      if (at[k] >= out.size() || seen[at[k]]) {
+        ++twice;
+        continue;
+      }
+      seen[at[k]] = 1, ++placed;
+      if (v) out[at[k]] = (*v)[k];
+    }
+  };
+  place(index, nullptr);
+  for (int r = 1; r < size_; ++r) {
+    std::uint64_t count = 0;
+    receive(&count, 1, MPI_UINT64_T, r);
+    std::vector<Index> at(count);
+    Points v(count);
+    receive(at.data(), at.size(), MPI_UINT32_T, r);
+    receive(v, r);
+    place(at, &v);
+  }
+  // Checked once every rank's points are in, so that no rank is left waiting on a send.
+  PCSD_CHECK(twice == 0, "a point was computed by two ranks");
+  PCSD_CHECK(placed == out.size(), "every point is computed by exactly one rank");
 }
 
 }  // namespace pcsd::cli

@@ -1,8 +1,10 @@
 #pragma once
-/// `mpirun -np N pcsd denoise …` (built with PCSD_WITH_MPI): rank 0 reads the input and writes the output;
-/// every rank runs its share of the tiles (denoise_tiled) and rank 0 gathers their points. MPI is only
-/// started when an MPI launcher started the process, so a plain `pcsd` run never touches it.
+/// `mpirun -np N pcsd denoise …` (built with PCSD_WITH_MPI): rank 0 reads the input, plans the tiles and
+/// sends every other rank only its tiles and the points they read; every rank runs its tiles (run_tiles)
+/// and rank 0 gathers their points and writes the output. MPI is only started when an MPI launcher started
+/// the process, so a plain `pcsd` run never touches it.
 #include "pcsd/core/types.hpp"
+#include "pcsd/pipeline/tiled.hpp"
 
 #include <string>
 #include <vector>
@@ -20,10 +22,16 @@ class Mpi {
   /// The exit code and error message of the lowest rank whose `code` is not 0, on every rank (0: every
   /// rank succeeded); `reporter` receives that rank, which alone prints the message.
   int agree(int code, std::string& message, int& reporter) const;
-  /// Rank 0's cloud on every rank.
-  void broadcast(Cloud& cloud) const;
-  /// Rank 0 receives every rank's points where `computed` is 1; the other ranks send theirs.
-  void gather(Points& points, const std::vector<char>& computed) const;
+  /// Stops every rank (for a failure while ranks wait on each other's messages).
+  [[noreturn]] void abort(int code) const;
+  /// Rank 0 sends rank `to` its work, the cloud indices (ascending) of the points the work reads, and those
+  /// points of `cloud`; that rank receives them with receive_work (its work then indexes `points`).
+  void send_work(int to, const TileWork& work, const std::vector<Index>& index, const Cloud& cloud) const;
+  void receive_work(TileWork& work, std::vector<Index>& index, Cloud& points) const;
+  /// The other ranks send their `values` with their cloud indices `index`; rank 0 puts them into `out` (the
+  /// whole cloud's output, which holds rank 0's own points at `index` already) and checks that every point
+  /// came exactly once.
+  void gather(Points& out, const std::vector<Index>& index, const Points& values) const;
 
  private:
   bool started_ = false;

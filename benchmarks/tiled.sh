@@ -54,7 +54,7 @@ python3 - "$out/tiled.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 for k in ("sigma", "spacing", "thin.spacing", "tiles", "tiles_this_rank", "tile.halo", "tile.points_processed",
-          "time.mpi.broadcast", "time.sigma_estimate", "time.tiles.prepare", "time.tiles.run", "time.mpi.gather", "time.total"):
+          "mpi.points_sent", "time.mpi.scatter", "time.sigma_estimate", "time.tiles.prepare", "time.tiles.run", "time.mpi.gather", "time.total"):
     if k in d: print("  %-22s %s" % (k, d[k]))
 PY
 mse() { "$pcsd" eval --reference "$mesh" --input "$1" --threads "$ranks" --json | python3 -c 'import json,sys; print("%.4e" % json.load(sys.stdin)["mse"])'; }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # mpirun -np 2 and -np 3 (loopback) against the single-process output on a cloud of 5·10⁴ points: the same
-# bytes, so every point is present once, finite and as in one untiled run; errors are one line from one rank.
+# bytes, so every point is present once, finite and as in one untiled run; the other ranks are sent only a
+# part of the cloud each; errors are one line from one rank.
 # Usage: test_mpi.sh PCSD_BINARY DATA_DIR (pcsd built with PCSD_WITH_MPI)
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh" "$@"
@@ -24,10 +25,12 @@ for np in 2 3; do
   mpirun -np $np "$PCSD" denoise "$T/strip.xyz" -o "$T/np$np.ply" "${conf[@]}" --threads 1 --tile-size 20 --json \
     >"$T/np$np.json" || fail "mpirun -np $np failed"
   cmp -s "$T/one.ply" "$T/np$np.ply" || fail "mpirun -np $np: output differs from the single-process run"
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['ranks'] == $np and d['tiles'] >= 5 and d['time.mpi.broadcast'] >= 0 and d['time.tiles.run'] > 0, d" \
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['ranks'] == $np and d['tiles'] >= 5 and d['time.mpi.scatter'] >= 0 and d['time.tiles.run'] > 0 and 0 < d['mpi.points_sent'] < ($np - 1) * 50000, d" \
     "$T/np$np.json" || fail "mpirun -np $np: summary"
 done
 # --quiet: mpirun adds no lines of its own when a rank fails.
 CASE="" expect 2 "--tile-size" "$T/x.ply" -- mpirun --quiet -np 2 "$PCSD" denoise "$T/strip.xyz" -o "$T/x.ply" "${conf[@]}"
 CASE="" expect 3 "missing.ply" "$T/x.ply" -- mpirun --quiet -np 2 "$PCSD" denoise "$T/missing.ply" -o "$T/x.ply" "${conf[@]}" --tile-size 20
+# A config that cannot run tiled fails in rank 0's plan, while the other ranks wait for their share.
+CASE="" expect 2 "block > 0" "$T/x.ply" -- mpirun --quiet -np 2 "$PCSD" denoise "$T/strip.xyz" -o "$T/x.ply" --tile-size 20
 finish mpi

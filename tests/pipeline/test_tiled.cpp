@@ -4,6 +4,7 @@
 #include "support/shapes.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 
 using namespace pcsd;
@@ -70,6 +71,34 @@ TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipe
   CHECK(tiles >= 4);
   CHECK(std::get<long long>(*summary.find("tile.points_processed")) < tiles * static_cast<long long>(noisy.size()) * 3 / 4);
   CHECK(differing(tiled, whole) == 0);
+}
+
+TEST_CASE("each process's share of the tiles, run on only the points it reads, gives the untiled output", "[pipeline][tiled]") {
+  // What an MPI run does (apps/mpi.cpp), without MPI: plan on the whole cloud, then every share alone.
+  const Cloud noisy{test::noisy(tube(3000, 27), 0.04, 28), {}};
+  const RunConfig config = tiled_config({"noise.sigma=0.04", "pipeline.phases=1"});
+  const Points whole = denoise(config, noisy, 2, nullptr);
+  const PreparedRun run = prepare_run(config, noisy, 2, nullptr);
+  constexpr int kRanks = 3;
+  const TilePlan plan = plan_tiles(*run.denoiser, run.centred, run.context, TileSettings{6.0, 0.0, kRanks});
+  Points out(noisy.size(), Vec3::Constant(std::nan("")));
+  std::size_t held = 0;
+  for (int r = 0; r < kRanks; ++r) {
+    std::vector<Index> index;
+    const TileWork work = plan.work(r, &index);
+    REQUIRE(!work.owned.empty());
+    Cloud part;
+    for (const Index i : index) part.points.push_back(run.centred.points[i]);
+    held += part.size();
+    RunContext ctx;  // what a rank that did not plan knows: its threads and the seed
+    ctx.threads = 1, ctx.seed = config.seed;
+    Points mine(part.size(), Vec3::Constant(std::nan("")));
+    run_tiles(*run.denoiser, work, part, ctx, mine);
+    for (const auto& own : work.owned)
+      for (const Index i : own) out[index[i]] = mine[i];
+  }
+  CHECK(held < kRanks * noisy.size());  // no share is the whole cloud
+  CHECK(differing(finish_run(run, out), whole) == 0);
 }
 
 TEST_CASE("methods and configs that cannot run tiled say why", "[pipeline][tiled]") {

@@ -62,23 +62,24 @@ std::unique_ptr<Denoiser> RunConfig::make_denoiser() const {
   return registry<Denoiser>().create(method, method_params, method == kCollaborative ? "" : method);
 }
 
-Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
-               std::function<void(const std::string&, const Points&)> on_stage,
-               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress, const TileSettings& tiles) {
+PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
+                        std::function<void(const std::string&, const Points&)> on_stage,
+                        std::function<void(const std::string&, std::size_t, std::size_t)> on_progress) {
   // Every method runs on the cloud moved to its bounding-box centre: a scan in survey coordinates
   // (10⁶ units from the origin) would otherwise lose most of its digits in second-moment sums, and the
   // result would depend on where the cloud happens to sit.
-  const BoundingBox box = BoundingBox::of(cloud.points);
-  const Vec3 centre = box.empty() ? Vec3::Zero() : Vec3(0.5 * (box.min + box.max));
-  Cloud centred = cloud;
-  for (Vec3& p : centred.points) p -= centre;
-  const auto uncentred = [&centre](Points points) {
-    for (Vec3& p : points) p += centre;
-    return points;
-  };
+  PreparedRun run;
+  run.box = BoundingBox::of(cloud.points);
+  run.centre = run.box.empty() ? Vec3::Zero() : Vec3(0.5 * (run.box.min + run.box.max));
+  run.centred = std::move(cloud);
+  for (Vec3& p : run.centred.points) p -= run.centre;
 
-  RunContext ctx;
-  if (on_stage) ctx.on_stage = [&](const std::string& stage, const Points& estimate) { on_stage(stage, uncentred(estimate)); };
+  RunContext& ctx = run.context;
+  if (on_stage)
+    ctx.on_stage = [on_stage = std::move(on_stage), centre = run.centre](const std::string& stage, Points estimate) {
+      for (Vec3& p : estimate) p += centre;
+      on_stage(stage, estimate);
+    };
   ctx.on_progress = std::move(on_progress);
   ctx.threads = threads;
   ctx.seed = config.seed;
@@ -86,37 +87,51 @@ Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSumm
   if (config.noise.sigma.automatic) {
     if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
-    const KdTree tree(centred.points);
+    const KdTree tree(run.centred.points);
     // The estimator starts from the spacing, which the method (or a tiled run's plan) needs too: measured
     // once and handed on (at 10⁷ points the pass took 168 s on one thread).
-    ctx.spacing = median_spacing(centred.points, tree, threads);
-    ctx.sigma = estimate_noise_sigma(centred.points, tree, threads, kNoiseSamples, ctx.spacing);
+    ctx.spacing = median_spacing(run.centred.points, tree, threads);
+    ctx.sigma = estimate_noise_sigma(run.centred.points, tree, threads, kNoiseSamples, ctx.spacing);
     if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
   } else {
     ctx.sigma = config.noise.sigma.value;
     if (summary) summary->set("sigma", fmt::format("{:.6g} (given)", ctx.sigma));
   }
-  Points out;
-  const auto denoiser = config.make_denoiser();
-  {
-    StageTimer timer(summary, "total");
-    out = tiles.size > 0.0 ? denoise_tiled(*denoiser, centred, ctx, tiles) : denoiser->denoise(centred, ctx);
-  }
-  PCSD_CHECK(!denoiser->keeps_points() || out.size() == cloud.size(), "a denoiser must return one point per input point");
+  run.denoiser = config.make_denoiser();
+  return run;
+}
+
+Points finish_run(const PreparedRun& run, Points out) {
+  const Denoiser& denoiser = *run.denoiser;
+  PCSD_CHECK(!denoiser.keeps_points() || out.size() == run.centred.size(), "a denoiser must return one point per input point");
   // The last line of defence, whatever the method (a baseline may emit NaN or far-away points): a point
   // that is not finite or lies outside the input's box grown by kOutputMargin of its largest side (+3σ)
   // goes back to its input position, or is dropped by a method that does not keep points; either is counted.
   constexpr double kOutputMargin = 0.05;
   BoundingBox centred_box;
-  if (!box.empty()) centred_box.min = box.min - centre, centred_box.max = box.max - centre;
-  const std::size_t replaced = restore_implausible(out, centred.points, centred_box,
-                                                   kOutputMargin * box.largest_side() + 3.0 * ctx.sigma,
-                                                   denoiser->keeps_points());
-  if (summary) {
-    summary->set(denoiser->keeps_points() ? "points_restored" : "points_dropped", static_cast<long long>(replaced));
+  if (!run.box.empty()) centred_box.min = run.box.min - run.centre, centred_box.max = run.box.max - run.centre;
+  const std::size_t replaced =
+      restore_implausible(out, run.centred.points, centred_box,
+                          kOutputMargin * run.box.largest_side() + 3.0 * run.context.sigma, denoiser.keeps_points());
+  if (RunSummary* summary = run.context.summary) {
+    summary->set(denoiser.keeps_points() ? "points_restored" : "points_dropped", static_cast<long long>(replaced));
     summary->set("points_out", static_cast<long long>(out.size()));
   }
-  return uncentred(std::move(out));
+  for (Vec3& p : out) p += run.centre;
+  return out;
+}
+
+Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
+               std::function<void(const std::string&, const Points&)> on_stage,
+               std::function<void(const std::string&, std::size_t, std::size_t)> on_progress, const TileSettings& tiles) {
+  const PreparedRun run = prepare_run(config, std::move(cloud), threads, summary, std::move(on_stage), std::move(on_progress));
+  Points out;
+  {
+    StageTimer timer(summary, "total");
+    out = tiles.size > 0.0 ? denoise_tiled(*run.denoiser, run.centred, run.context, tiles)
+                           : run.denoiser->denoise(run.centred, run.context);
+  }
+  return finish_run(run, std::move(out));
 }
 
 }  // namespace pcsd

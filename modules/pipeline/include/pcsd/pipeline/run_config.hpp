@@ -46,9 +46,25 @@ struct RunConfig {
 /// its input point and counted (`points_restored`). `on_stage` receives the method's intermediate estimates,
 /// `on_progress` its progress (see RunContext). With `tiles.size` > 0 the method runs tile by tile
 /// (denoise_tiled; intermediate estimates are then not reported).
-Points denoise(const RunConfig& config, const Cloud& cloud, int threads, RunSummary* summary,
+Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
                std::function<void(const std::string&, const Points&)> on_stage = {},
                std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {},
                const TileSettings& tiles = {});
+
+/// denoise() in two pieces, for a run whose tiles are shared among processes (apps/mpi.cpp), or a caller
+/// that hands over its cloud instead of keeping a copy. prepare_run moves the cloud to its box centre, sets σ (estimating it for `auto`, with the spacing) and makes the
+/// method; finish_run takes the method's output on the centred cloud, restores implausible points, records
+/// `points_restored` (or `points_dropped`) and `points_out`, and moves the points back.
+struct PreparedRun {
+  Cloud centred;
+  Vec3 centre = Vec3::Zero();
+  BoundingBox box;     ///< the input's
+  RunContext context;  ///< threads, seed, σ, the summary and callbacks (on_stage gets uncentred points)
+  std::unique_ptr<Denoiser> denoiser;
+};
+PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
+                        std::function<void(const std::string&, const Points&)> on_stage = {},
+                        std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {});
+Points finish_run(const PreparedRun& run, Points out);
 
 }  // namespace pcsd
