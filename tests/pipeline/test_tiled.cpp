@@ -75,7 +75,7 @@ TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipe
 
 TEST_CASE("each process's share of the tiles, run on only the points it reads, gives the untiled output", "[pipeline][tiled]") {
   // What an MPI run does (apps/mpi.cpp), without MPI: plan on the whole cloud, then every share alone.
-  const Cloud noisy{test::noisy(tube(3000, 27), 0.04, 28), {}};
+  const Cloud noisy{test::noisy(tube(std::getenv("PCSD_TEST_QUICK") ? 2000 : 3000, 27), 0.04, 28), {}};
   const RunConfig config = tiled_config({"noise.sigma=0.04", "pipeline.phases=1"});
   const Points whole = denoise(config, noisy, 2, nullptr);
   const PreparedRun run = prepare_run(config, noisy, 2, nullptr);
@@ -91,7 +91,7 @@ TEST_CASE("each process's share of the tiles, run on only the points it reads, g
     for (const Index i : index) part.points.push_back(run.centred.points[i]);
     held += part.size();
     RunContext ctx;  // what a rank that did not plan knows: its threads and the seed
-    ctx.threads = 1, ctx.seed = config.seed;
+    ctx.threads = 2, ctx.seed = config.seed;
     Points mine(part.size(), Vec3::Constant(std::nan("")));
     run_tiles(*run.denoiser, work, part, ctx, mine);
     for (const auto& own : work.owned)
