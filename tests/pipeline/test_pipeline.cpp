@@ -87,7 +87,8 @@ TEST_CASE("patches in a sparse region are grown, not skipped, and its points com
   const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
   Points clean;
   std::size_t k = 0;
-  for (const Vec3& p : test::sphere(4000, 1.0, 7))
+  // Fewer points under the sanitizers (PCSD_TEST_QUICK), where the two runs took 270 s at 4000.
+  for (const Vec3& p : test::sphere(std::getenv("PCSD_TEST_QUICK") ? 2000 : 4000, 1.0, 7))
     if (p.z() < 0.5 || k++ % 4 == 0) clean.push_back(p);
   const Points noisy = test::noisy(clean, 0.01, 8);
   auto cap_mse = [&](const Points& out) {
