@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -99,8 +100,8 @@ RunSummary run_summary(const Options& o, const RunConfig& config, const Cloud& c
 const cli::Mpi* g_mpi = nullptr;
 
 /// Under mpirun: rank 0 reads the cloud, estimates σ and plans the tiles, and sends every other rank its
-/// tiles and only the points they read; each rank runs its tiles, rank 0 gathers the points and writes the
-/// output. A failure on any rank stops every rank, and only the lowest failing rank prints its error.
+/// tiles and only the points they read; each rank runs its tiles (rank 0 with the cloud on disk meanwhile,
+/// --tile-spill), rank 0 gathers the points and writes the output. A failure on any rank stops every rank, and only the lowest failing rank prints its error.
 int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi& mpi) {
   if (!(o.tiles.size > 0.0)) throw UsageError("mpirun: give --tile-size (each rank runs its share of the tiles)");
   const bool root = mpi.rank() == 0;
@@ -119,6 +120,7 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
   RunSummary summary;
   PreparedRun run;  // rank 0's
   TilePlan plan;
+  std::string spill = o.tiles.spill;
   std::chrono::steady_clock::time_point start;
   if (!attempt([&] {
         if (!root) return;
@@ -131,12 +133,15 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         TileSettings tiles = o.tiles;
         tiles.ranks = mpi.size();
         plan = plan_tiles(*run.denoiser, run.centred, run.context, tiles);
+        if (spill.empty()) spill = std::filesystem::temp_directory_path().string();
+        const SpilledCloud probe(Cloud{}, spill);  // a folder that cannot take the cloud fails here
       }))
     return code;
   // The other ranks wait for their share; a failure while they wait can only stop them all.
   TileWork work;
-  std::vector<Index> index;  // the cloud index of each point this rank holds (not rank 0, which holds all)
+  std::vector<Index> index;  // the cloud index of each point this rank holds
   Cloud part;
+  std::unique_ptr<SpilledCloud> spilled;  // rank 0: the whole cloud, on disk while the tiles run
   try {
     StageTimer timer(root ? &summary : nullptr, "mpi.scatter");
     if (root) {
@@ -147,8 +152,15 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         sent += index.size();
       }
       summary.set("mpi.points_sent", static_cast<long long>(sent));
-      work = plan.work(0);
+      // Rank 0 keeps its own share like any rank, and the rest of the cloud waits on disk for finish_run.
+      work = plan.work(0, &index);
       plan = TilePlan{};
+      for (const Index i : index) {
+        part.points.push_back(run.centred.points[i]);
+        if (run.centred.has_normals()) part.normals.push_back(run.centred.normals[i]);
+      }
+      spilled = std::make_unique<SpilledCloud>(run.centred, spill);
+      run.centred = Cloud{};
     } else {
       mpi.receive_work(work, index, part);
     }
@@ -157,38 +169,36 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
     print_error(fmt::format("rank {}: {}", mpi.rank(), message));
     mpi.abort(kExitInternal);
   }
-  Points out;  // rank 0: the whole cloud's output; the others: their points'
+  Points mine;  // this rank's outputs, at the places of `part`
   if (!attempt([&] {
+        std::unique_ptr<Denoiser> made;
+        RunContext ctx;
         if (root) {
           summary.set("tiles_this_rank", static_cast<long long>(work.owned.size()));
-          out.resize(run.centred.size());
-          run_tiles(*run.denoiser, work, run.centred, run.context, out);
-          return;
+          ctx = run.context;
+        } else {
+          made = config.make_denoiser();
+          ctx.threads = o.threads, ctx.seed = config.seed;
         }
-        const auto denoiser = config.make_denoiser();
-        RunContext ctx;
-        ctx.threads = o.threads, ctx.seed = config.seed;
-        out.resize(part.size());
-        run_tiles(*denoiser, work, part, ctx, out);
+        mine.resize(part.size());
+        run_tiles(root ? *run.denoiser : *made, work, part, ctx, mine);
       }))
     return code;
+  Points out(root ? spilled->size() : 0);
   if (!attempt([&] {
         StageTimer timer(root ? &summary : nullptr, "mpi.gather");
-        std::vector<Index> owned;  // the cloud index of each owned point, and (not rank 0) its output
+        std::vector<Index> owned;  // the cloud index of each owned point, and its output
         Points values;
         for (const auto& own : work.owned)
-          for (const Index i : own) {
-            owned.push_back(root ? i : index[i]);
-            if (!root) values.push_back(out[i]);
-          }
-        if (!root) out = Points{};
+          for (const Index i : own) owned.push_back(index[i]), values.push_back(mine[i]);
+        mine = Points{}, part = Cloud{};
         mpi.gather(out, owned, values);
       }))
     return code;
   if (!attempt([&] {
         if (!root) return;
         summary.add_time("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        io::write_cloud(o.output, Cloud{finish_run(run, std::move(out)), {}});
+        io::write_cloud(o.output, Cloud{finish_run(run, std::move(out), spilled.get()), {}});
       }))
     return code;
   if (!root) return 0;
@@ -207,6 +217,12 @@ int run_denoise(const Options& o) {
 #endif
   Cloud cloud = io::read_cloud(o.input);
   io::check_output_path(o.output);
+  TileSettings tiles = o.tiles;
+  if (tiles.size > 0.0) {
+    // The tiles stream from a temporary file; a folder that cannot take it fails now, not after σ and the plan.
+    if (tiles.spill.empty()) tiles.spill = std::filesystem::temp_directory_path().string();
+    const SpilledCloud probe(Cloud{}, tiles.spill);
+  }
   std::function<void(const std::string&, const Points&)> on_stage;
   if (!o.save_stages.empty()) {
     io::check_output_path(o.save_stages + ".pilot.ply");
@@ -225,7 +241,7 @@ int run_denoise(const Options& o) {
       line->update(stage, done, total);
     };
   }
-  Points out = denoise(config, std::move(cloud), o.threads, &summary, on_stage, on_progress, o.tiles);
+  Points out = denoise(config, std::move(cloud), o.threads, &summary, on_stage, on_progress, tiles);
   if (progress) progress->clear();
   io::write_cloud(o.output, Cloud{std::move(out), {}});
   summary.set("output", o.output);
@@ -358,6 +374,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   denoise->add_option("--tile-halo", o.tiles.halo, "halo around each tile (model units; default: the method's reach)")
       ->check(CLI::PositiveNumber);
+  denoise->add_option("--tile-spill", o.tiles.spill,
+                      "folder for the temporary file that holds the cloud while the tiles run, one at a time, in "
+                      "one process (default: $TMPDIR or /tmp; removed whatever happens)");
   denoise->add_flag("--quiet", o.quiet, "print nothing on success");
   denoise->add_flag("--json", o.json, "print the run summary as JSON on stdout");
 

@@ -136,8 +136,8 @@ void Mpi::receive_work(TileWork& work, std::vector<Index>& index, Cloud& points)
 }
 
 void Mpi::gather(Points& out, const std::vector<Index>& index, const Points& values) const {
+  PCSD_CHECK(index.size() == values.size(), "one cloud index per gathered point");
   if (rank_ != 0) {
-    PCSD_CHECK(index.size() == values.size(), "one cloud index per gathered point");
     const std::uint64_t count = index.size();
     send(&count, 1, MPI_UINT64_T, 0);
     send(index.data(), index.size(), MPI_UINT32_T, 0);
@@ -146,17 +146,17 @@ void Mpi::gather(Points& out, const std::vector<Index>& index, const Points& val
   }
   std::vector<char> seen(out.size(), 0);
   std::size_t placed = 0, twice = 0;
-  auto place = [&](const std::vector<Index>& at, const Points* v) {
+  auto place = [&](const std::vector<Index>& at, const Points& v) {
     for (std::size_t k = 0; k < at.size(); ++k) {
       if (at[k] >= out.size() || seen[at[k]]) {
         ++twice;
         continue;
       }
       seen[at[k]] = 1, ++placed;
-      if (v) out[at[k]] = (*v)[k];
+      out[at[k]] = v[k];
     }
   };
-  place(index, nullptr);
+  place(index, values);
   for (int r = 1; r < size_; ++r) {
     std::uint64_t count = 0;
     receive(&count, 1, MPI_UINT64_T, r);
@@ -164,7 +164,7 @@ void Mpi::gather(Points& out, const std::vector<Index>& index, const Points& val
     Points v(count);
     receive(at.data(), at.size(), MPI_UINT32_T, r);
     receive(v, r);
-    place(at, &v);
+    place(at, v);
   }
   // Checked once every rank's points are in, so that no rank is left waiting on a send.
   PCSD_CHECK(twice == 0, "a point was computed by two ranks");

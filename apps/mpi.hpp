@@ -28,9 +28,8 @@ class Mpi {
   /// points of `cloud`; that rank receives them with receive_work (its work then indexes `points`).
   void send_work(int to, const TileWork& work, const std::vector<Index>& index, const Cloud& cloud) const;
   void receive_work(TileWork& work, std::vector<Index>& index, Cloud& points) const;
-  /// The other ranks send their `values` with their cloud indices `index`; rank 0 puts them into `out` (the
-  /// whole cloud's output, which holds rank 0's own points at `index` already) and checks that every point
-  /// came exactly once.
+  /// Every rank's `values` at their cloud indices `index` go into rank 0's `out` (the whole cloud's output),
+  /// which checks that every point came exactly once.
   void gather(Points& out, const std::vector<Index>& index, const Points& values) const;
 
  private:

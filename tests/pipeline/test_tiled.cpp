@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 using namespace pcsd;
 
@@ -27,6 +28,11 @@ RunConfig tiled_config(std::vector<std::string> sets) {
   if (std::getenv("PCSD_TEST_QUICK")) sets.push_back("pipeline.phases=1");  // minutes under the sanitizers
   return RunConfig::load("", sets);
 }
+TileSettings tile_settings(double size, double halo = 0.0, int ranks = 1, std::string spill = "") {
+  TileSettings t;
+  t.size = size, t.halo = halo, t.ranks = ranks, t.spill = std::move(spill);
+  return t;
+}
 std::size_t differing(const Points& a, const Points& b) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
@@ -40,8 +46,10 @@ TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the re
   const RunConfig config = tiled_config({"noise.sigma=0.04"});
   const Points whole = denoise(config, noisy, 2, nullptr);
   RunSummary summary;
-  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, TileSettings{6.0, 0.0});
+  // Streamed: the cloud waits in a temporary file while the tiles run.
+  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, tile_settings(6.0, 0.0, 1, std::filesystem::temp_directory_path()));
   INFO(summary.to_text());
+  CHECK(summary.find("time.tiles.spill"));
   const double halo = std::get<double>(*summary.find("tile.halo"));
   const auto tiles = std::get<long long>(*summary.find("tiles"));
   const auto processed = std::get<long long>(*summary.find("tile.points_processed"));
@@ -52,7 +60,7 @@ TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the re
   CHECK(differing(tiled, whole) == 0);
   if (quick) return;
   // The check can fail: a halo far below the reach changes points near the tiles' sides.
-  const Points narrow = denoise(config, noisy, 2, nullptr, {}, {}, TileSettings{6.0, 0.3});
+  const Points narrow = denoise(config, noisy, 2, nullptr, {}, {}, tile_settings(6.0, 0.3));
   CHECK(differing(narrow, whole) > 0);
 }
 
@@ -65,7 +73,7 @@ TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipe
   RunSummary one, summary;
   const Points whole = denoise(config, noisy, 2, &one);
   REQUIRE(one.find("thin.points"));
-  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, TileSettings{8.0, 0.0});
+  const Points tiled = denoise(config, noisy, 2, &summary, {}, {}, tile_settings(8.0));
   INFO(summary.to_text());
   const auto tiles = std::get<long long>(*summary.find("tiles"));
   CHECK(tiles >= 4);
@@ -80,7 +88,7 @@ TEST_CASE("each process's share of the tiles, run on only the points it reads, g
   const Points whole = denoise(config, noisy, 2, nullptr);
   const PreparedRun run = prepare_run(config, noisy, 2, nullptr);
   constexpr int kRanks = 3;
-  const TilePlan plan = plan_tiles(*run.denoiser, run.centred, run.context, TileSettings{6.0, 0.0, kRanks});
+  const TilePlan plan = plan_tiles(*run.denoiser, run.centred, run.context, tile_settings(6.0, 0.0, kRanks));
   Points out(noisy.size(), Vec3::Constant(std::nan("")));
   std::size_t held = 0;
   for (int r = 0; r < kRanks; ++r) {
@@ -105,7 +113,7 @@ TEST_CASE("methods and configs that cannot run tiled say why", "[pipeline][tiled
   const Cloud noisy{test::noisy(tube(600, 25), 0.04, 26), {}};
   auto message = [&](std::vector<std::string> sets) {
     try {
-      denoise(RunConfig::load("", sets), noisy, 1, nullptr, {}, {}, TileSettings{6.0, 0.0});
+      denoise(RunConfig::load("", sets), noisy, 1, nullptr, {}, {}, tile_settings(6.0));
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }
@@ -119,4 +127,29 @@ TEST_CASE("methods and configs that cannot run tiled say why", "[pipeline][tiled
   CHECK_THAT(message({"noise.sigma=0.04", "pilot.type=pcsd"}), Catch::Contains("pcsd pilot"));
   CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "similarity.descriptor_scale=window", "sampling.count=50"}),
              Catch::Contains("coverage mode"));
+}
+
+TEST_CASE("a spilled cloud gives back its points and normals, across the file's pieces", "[pipeline][tiled]") {
+  // Just over 2^16 points: the file is read in pieces of 2^16.
+  const std::size_t n = (std::size_t{1} << 16) + 5;
+  Cloud cloud;
+  cloud.points.resize(n), cloud.normals.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i);
+    cloud.points[i] = Vec3(x, -x, 0.5 * x), cloud.normals[i] = Vec3(0, 0, x);
+  }
+  const SpilledCloud spilled(cloud, std::filesystem::temp_directory_path());
+  CHECK(spilled.size() == n);
+  const std::vector<Index> some{0, 7, (1u << 16) - 1, 1u << 16, static_cast<Index>(n - 1)};
+  const Cloud back = spilled.gather(some);
+  REQUIRE(back.size() == some.size());
+  REQUIRE(back.normals.size() == some.size());
+  for (std::size_t k = 0; k < some.size(); ++k) {
+    CHECK(back.points[k] == cloud.points[some[k]]);
+    CHECK(back.normals[k] == cloud.normals[some[k]]);
+  }
+  const Points range = spilled.read(n - 3, n);
+  REQUIRE(range.size() == 3);
+  CHECK(range[2] == cloud.points[n - 1]);
+  CHECK_THROWS_AS(SpilledCloud(cloud, "/nonexistent-folder"), InputError);
 }

@@ -40,10 +40,20 @@ std::string read_bytes(const std::string& path) {
   if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // A regular file is read into a string of its size: through a string stream, the growing buffer and
+  // its copy held up to 3x the file (a 240 MB cloud peaked at 890 MB while being read).
+  std::string bytes;
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
+    bytes.resize(static_cast<std::size_t>(st.st_size));
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank since stat()
+  }
+  if (in.good() && in.peek() != std::char_traits<char>::eof()) {  // not a regular file, or one that grew
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    bytes += rest.str();
+  }
   if (in.bad()) throw InputError(path + ": read error");
-  std::string bytes = ss.str();
   if (bytes.empty()) throw InputError(path + ": empty file");
   return bytes;
 }

@@ -303,6 +303,10 @@ std::string write_ply(const Cloud& cloud, PlyEncoding encoding, bool as_float) {
   if (cloud.has_normals())
     for (const char* n : {"nx", "ny", "nz"}) out += fmt::format("property {} {}\n", type, n);
   out += "end_header\n";
+  // Binary bodies have a known size: reserved, the string never grows by copying (which held up to
+  // 2.5x the body at once).
+  if (encoding != PlyEncoding::ascii)
+    out.reserve(out.size() + cloud.size() * (cloud.has_normals() ? 6 : 3) * (as_float ? 4 : 8));
   auto put = [&](double v) {
     if (encoding == PlyEncoding::ascii) {
       out += as_float ? fmt::format("{}", static_cast<float>(v)) : fmt::format("{}", v);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace pcsd {
 
@@ -189,13 +190,21 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     }
     count = median(counts);
     const double keep = std::min(1.0, static_cast<double>(kFitPoints) / std::max(1.0, count));
-    Points thin;
+    // keep = 1 draws every point (uniform() < 1): the cloud and its tree serve as they are, instead of
+    // a copy of both (at 10⁷ points the copy was 240 MB of the estimate's 510 MB).
+    Points thinned;
     std::vector<Index> original;
-    Rng rng(0x5157A);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (rng.uniform() < keep) thin.push_back(points[i]), original.push_back(static_cast<Index>(i));
+    std::unique_ptr<KdTree> thinned_tree;
+    if (keep < 1.0) {
+      Rng rng(0x5157A);
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (rng.uniform() < keep) thinned.push_back(points[i]), original.push_back(static_cast<Index>(i));
+      if (thinned.size() < kMinPoints + 1) return 0.0;
+      thinned_tree = std::make_unique<KdTree>(thinned);
+    }
+    const Points& thin = thinned_tree ? thinned : points;
+    const KdTree& thin_tree = thinned_tree ? *thinned_tree : tree;
     if (thin.size() < kMinPoints + 1) return 0.0;
-    const KdTree thin_tree(thin);
     const std::size_t samples = (points.size() + stride - 1) / stride;
     std::vector<double> r(samples, -1.0);
     parallel_for(
@@ -210,7 +219,7 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
             if (near.size() < kMinPoints + 1) thin_tree.knn(centre, kMinPoints + 1, near);
             idx.clear();
             for (const Neighbor& n : near)
-              if (original[n.index] != i) idx.push_back(n.index);
+              if ((thinned_tree ? original[n.index] : n.index) != i) idx.push_back(n.index);
           };
           gather(x);
           if (idx.size() < 8) return;

@@ -101,18 +101,32 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
   return run;
 }
 
-Points finish_run(const PreparedRun& run, Points out) {
+Points finish_run(const PreparedRun& run, Points out, const SpilledCloud* spilled) {
   const Denoiser& denoiser = *run.denoiser;
-  PCSD_CHECK(!denoiser.keeps_points() || out.size() == run.centred.size(), "a denoiser must return one point per input point");
+  const std::size_t inputs = spilled ? spilled->size() : run.centred.size();
+  PCSD_CHECK(!denoiser.keeps_points() || out.size() == inputs, "a denoiser must return one point per input point");
+  PCSD_CHECK(!spilled || denoiser.keeps_points(), "a spilled run keeps its points");
   // The last line of defence, whatever the method (a baseline may emit NaN or far-away points): a point
   // that is not finite or lies outside the input's box grown by kOutputMargin of its largest side (+3σ)
   // goes back to its input position, or is dropped by a method that does not keep points; either is counted.
   constexpr double kOutputMargin = 0.05;
   BoundingBox centred_box;
   if (!run.box.empty()) centred_box.min = run.box.min - run.centre, centred_box.max = run.box.max - run.centre;
-  const std::size_t replaced =
-      restore_implausible(out, run.centred.points, centred_box,
-                          kOutputMargin * run.box.largest_side() + 3.0 * run.context.sigma, denoiser.keeps_points());
+  const double margin = kOutputMargin * run.box.largest_side() + 3.0 * run.context.sigma;
+  std::size_t replaced = 0;
+  if (!spilled) {
+    replaced = restore_implausible(out, run.centred.points, centred_box, margin, denoiser.keeps_points());
+  } else {
+    // The input comes back from the file in pieces.
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
+    Points piece;
+    for (std::size_t begin = 0; begin < out.size(); begin += kPiece) {
+      const std::size_t end = std::min(out.size(), begin + kPiece);
+      piece.assign(out.begin() + static_cast<std::ptrdiff_t>(begin), out.begin() + static_cast<std::ptrdiff_t>(end));
+      replaced += restore_implausible(piece, spilled->read(begin, end), centred_box, margin, true);
+      std::copy(piece.begin(), piece.end(), out.begin() + static_cast<std::ptrdiff_t>(begin));
+    }
+  }
   if (RunSummary* summary = run.context.summary) {
     summary->set(denoiser.keeps_points() ? "points_restored" : "points_dropped", static_cast<long long>(replaced));
     summary->set("points_out", static_cast<long long>(out.size()));
@@ -124,14 +138,28 @@ Points finish_run(const PreparedRun& run, Points out) {
 Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
                std::function<void(const std::string&, const Points&)> on_stage,
                std::function<void(const std::string&, std::size_t, std::size_t)> on_progress, const TileSettings& tiles) {
-  const PreparedRun run = prepare_run(config, std::move(cloud), threads, summary, std::move(on_stage), std::move(on_progress));
+  PreparedRun run = prepare_run(config, std::move(cloud), threads, summary, std::move(on_stage), std::move(on_progress));
   Points out;
+  std::unique_ptr<SpilledCloud> spilled;
   {
     StageTimer timer(summary, "total");
-    out = tiles.size > 0.0 ? denoise_tiled(*run.denoiser, run.centred, run.context, tiles)
-                           : run.denoiser->denoise(run.centred, run.context);
+    if (tiles.size > 0.0 && !tiles.spill.empty()) {
+      // Streamed: once planned, the cloud waits on disk and each tile's points are read back for its run.
+      const TilePlan plan = plan_tiles(*run.denoiser, run.centred, run.context, tiles);
+      {
+        StageTimer spill_timer(summary, "tiles.spill");
+        spilled = std::make_unique<SpilledCloud>(run.centred, tiles.spill);
+      }
+      out.resize(run.centred.size());
+      run.centred = Cloud{};
+      run_tiles(*run.denoiser, plan.all, [&](const std::vector<Index>& members) { return spilled->gather(members); },
+                run.context, out);
+    } else {
+      out = tiles.size > 0.0 ? denoise_tiled(*run.denoiser, run.centred, run.context, tiles)
+                             : run.denoiser->denoise(run.centred, run.context);
+    }
   }
-  return finish_run(run, std::move(out));
+  return finish_run(run, std::move(out), spilled.get());
 }
 
 }  // namespace pcsd

@@ -8,8 +8,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
+
+#include <unistd.h>
 
 namespace pcsd {
 
@@ -117,8 +122,22 @@ TileWork TilePlan::work(int r, std::vector<Index>* points) const {
 }
 
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const Cloud& points, const RunContext& context, Points& out) {
-  PCSD_CHECK(work.members.size() == work.owned.size(), "a tile has members and owned points");
   PCSD_CHECK(out.size() == points.size(), "run_tiles: one output per point held");
+  const TileLoader load = [&points](const std::vector<Index>& members) {
+    Cloud tile;
+    tile.points.reserve(members.size());
+    for (const Index i : members) {
+      PCSD_CHECK(i < points.size(), "a tile's point index is out of range");
+      tile.points.push_back(points.points[i]);
+      if (points.has_normals()) tile.normals.push_back(points.normals[i]);
+    }
+    return tile;
+  };
+  run_tiles(denoiser, work, load, context, out);
+}
+
+void run_tiles(const Denoiser& denoiser, const TileWork& work, const TileLoader& load, const RunContext& context, Points& out) {
+  PCSD_CHECK(work.members.size() == work.owned.size(), "a tile has members and owned points");
   RunContext ctx = context;
   ctx.sigma = work.sigma, ctx.spacing = work.spacing, ctx.subset_spacing = work.subset_spacing;
   ctx.cloud_points = static_cast<std::size_t>(work.cloud_points);
@@ -129,18 +148,13 @@ void run_tiles(const Denoiser& denoiser, const TileWork& work, const Cloud& poin
   std::size_t processed = 0;
   for (std::size_t t = 0; t < work.members.size(); ++t) {
     const std::vector<Index>& members = work.members[t];
-    Cloud tile;
-    tile.points.reserve(members.size());
-    for (const Index i : members) {
-      PCSD_CHECK(i < points.size(), "a tile's point index is out of range");
-      tile.points.push_back(points.points[i]);
-      if (points.has_normals()) tile.normals.push_back(points.normals[i]);
-    }
+    const Cloud tile = load(members);
+    PCSD_CHECK(tile.size() == members.size(), "a tile's loader returns its members");
     const Points result = denoiser.denoise(tile, ctx);
     PCSD_CHECK(result.size() == tile.size(), "a tiled method must return one point per input point");
     for (const Index i : work.owned[t]) {
       const auto at = std::lower_bound(members.begin(), members.end(), i);
-      PCSD_CHECK(at != members.end() && *at == i, "a tile owns only its members");
+      PCSD_CHECK(at != members.end() && *at == i && i < out.size(), "a tile owns only its members");
       out[i] = result[static_cast<std::size_t>(at - members.begin())];
     }
     processed += members.size();
@@ -153,6 +167,84 @@ Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunCont
   const TilePlan plan = plan_tiles(denoiser, cloud, context, tiles);
   Points out(cloud.size());
   run_tiles(denoiser, plan.all, cloud, context, out);
+  return out;
+}
+
+namespace {
+// Points (and normals) go to and from the file in pieces of this many (1.5 MB), so no second copy of
+// the cloud is ever held.
+constexpr std::size_t kSpillPiece = std::size_t{1} << 16;
+}  // namespace
+
+SpilledCloud::SpilledCloud(const Cloud& cloud, const std::string& folder)
+    : size_(cloud.size()), normals_(cloud.has_normals()), folder_(folder) {
+  std::string path = (folder.empty() ? std::string(".") : folder) + "/pcsd-tiles-XXXXXX";
+  fd_ = ::mkstemp(path.data());
+  if (fd_ < 0) throw InputError(fmt::format("tile spill folder '{}': cannot create a file there ({})", folder, std::strerror(errno)));
+  ::unlink(path.c_str());  // gone from the folder now; the space is freed when the descriptor closes
+  auto write_all = [&](const Points& p) {
+    for (std::size_t begin = 0; begin < p.size(); begin += kSpillPiece) {
+      const char* bytes = reinterpret_cast<const char*>(p.data() + begin);
+      std::size_t left = std::min(kSpillPiece, p.size() - begin) * sizeof(Vec3);
+      while (left > 0) {
+        const ssize_t n = ::write(fd_, bytes, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+          const int e = errno;
+          ::close(fd_);
+          throw InputError(fmt::format("tile spill folder '{}': cannot write the cloud there ({})", folder, std::strerror(e)));
+        }
+        bytes += n, left -= static_cast<std::size_t>(n);
+      }
+    }
+  };
+  write_all(cloud.points);
+  if (normals_) write_all(cloud.normals);
+}
+
+SpilledCloud::~SpilledCloud() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void SpilledCloud::read_at(std::size_t offset, std::size_t points, Points& into) const {
+  into.resize(points);
+  char* bytes = reinterpret_cast<char*>(into.data());
+  std::size_t left = points * sizeof(Vec3);
+  auto at = static_cast<off_t>(offset * sizeof(Vec3));
+  while (left > 0) {
+    const ssize_t n = ::pread(fd_, bytes, left, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw InputError(fmt::format("tile spill folder '{}': cannot read the cloud back ({})", folder_,
+                                   n < 0 ? std::strerror(errno) : "file truncated"));
+    bytes += n, left -= static_cast<std::size_t>(n), at += n;
+  }
+}
+
+Points SpilledCloud::read(std::size_t begin, std::size_t end) const {
+  PCSD_CHECK(begin <= end && end <= size_, "spilled points out of range");
+  Points out;
+  read_at(begin, end - begin, out);
+  return out;
+}
+
+Cloud SpilledCloud::gather(const std::vector<Index>& indices) const {
+  Cloud out;
+  out.points.reserve(indices.size());
+  if (normals_) out.normals.reserve(indices.size());
+  Points piece;
+  // One pass over the pieces that hold any of the (ascending) indices.
+  auto pick = [&](std::size_t offset, Points& into) {
+    std::size_t k = 0;
+    while (k < indices.size()) {
+      PCSD_CHECK(indices[k] < size_, "a spilled point index is out of range");
+      const std::size_t begin = indices[k] / kSpillPiece * kSpillPiece, end = std::min(size_, begin + kSpillPiece);
+      read_at(offset + begin, end - begin, piece);
+      for (; k < indices.size() && indices[k] < end; ++k) into.push_back(piece[indices[k] - begin]);
+    }
+  };
+  pick(0, out.points);
+  if (normals_) pick(size_, out.normals);
   return out;
 }
 

@@ -45,7 +45,8 @@ struct RunConfig {
 /// is finite and inside the input's bounding box grown by 5% of its largest side (+3σ), or else replaced by
 /// its input point and counted (`points_restored`). `on_stage` receives the method's intermediate estimates,
 /// `on_progress` its progress (see RunContext). With `tiles.size` > 0 the method runs tile by tile
-/// (denoise_tiled; intermediate estimates are then not reported).
+/// (denoise_tiled; intermediate estimates are then not reported); with `tiles.spill` also set, the cloud waits
+/// in a temporary file in that folder while the tiles run, so that only the tile being run is in memory.
 Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
                std::function<void(const std::string&, const Points&)> on_stage = {},
                std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {},
@@ -65,6 +66,7 @@ struct PreparedRun {
 PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSummary* summary,
                         std::function<void(const std::string&, const Points&)> on_stage = {},
                         std::function<void(const std::string&, std::size_t, std::size_t)> on_progress = {});
-Points finish_run(const PreparedRun& run, Points out);
+/// `spilled`: the run's cloud, when it was moved to a file (its points then come from there).
+Points finish_run(const PreparedRun& run, Points out, const SpilledCloud* spilled = nullptr);
 
 }  // namespace pcsd

@@ -10,6 +10,8 @@
 #include "pcsd/core/denoiser.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace pcsd {
@@ -20,6 +22,9 @@ struct TileSettings {
   /// Processes the tiles are shared among, balanced by the points they run (largest first, each to the
   /// least loaded process).
   int ranks = 1;
+  /// One-process runs: a folder for a temporary file that holds the cloud while the tiles run, so that only
+  /// the tile being run is in memory (streamed from disk); empty = keep the cloud in memory.
+  std::string spill;
 };
 
 /// One process's tiles: the whole cloud's figures every tile runs with (those prepare_tiles measures, and
@@ -52,8 +57,34 @@ TilePlan plan_tiles(const Denoiser& denoiser, const Cloud& cloud, const RunConte
 /// other entries are left alone). Records `tile.points_processed` (points run, halos included) in
 /// `context.summary`.
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const Cloud& points, const RunContext& context, Points& out);
+/// The same with the points of each tile (its `members`, ascending) given by `load`.
+using TileLoader = std::function<Cloud(const std::vector<Index>& members)>;
+void run_tiles(const Denoiser& denoiser, const TileWork& work, const TileLoader& load, const RunContext& context, Points& out);
 
-/// Denoises `cloud` tile by tile in this process: plan_tiles, then run_tiles on every tile.
+/// A cloud held in a temporary file (created in `folder` and unlinked at once, so that nothing is left
+/// behind, whatever stops the process) instead of in memory. Read errors and a full disk are InputErrors.
+class SpilledCloud {
+ public:
+  SpilledCloud(const Cloud& cloud, const std::string& folder);
+  ~SpilledCloud();
+  SpilledCloud(const SpilledCloud&) = delete;
+  SpilledCloud& operator=(const SpilledCloud&) = delete;
+  std::size_t size() const { return size_; }
+  /// The points `indices` (ascending), with their normals if the cloud had them.
+  Cloud gather(const std::vector<Index>& indices) const;
+  /// Points [begin, end) (not normals).
+  Points read(std::size_t begin, std::size_t end) const;
+
+ private:
+  void read_at(std::size_t offset, std::size_t points, Points& into) const;
+  int fd_ = -1;
+  std::size_t size_ = 0;
+  bool normals_ = false;
+  std::string folder_;
+};
+
+/// Denoises `cloud` tile by tile in this process: plan_tiles, then run_tiles on every tile (in memory;
+/// denoise() streams them from a SpilledCloud when `tiles.spill` names a folder).
 Points denoise_tiled(const Denoiser& denoiser, const Cloud& cloud, const RunContext& context, const TileSettings& tiles);
 
 }  // namespace pcsd
