@@ -103,8 +103,8 @@ TilePlan plan_tiles(const Denoiser& denoiser, const Cloud& cloud, const RunConte
 }
 
 TileWork TilePlan::work(int r, std::vector<Index>* points) const {
-  TileWork w = all;
-  w.members.clear(), w.owned.clear();
+  TileWork w;  // the figures, without a copy of every tile's lists
+  w.sigma = all.sigma, w.spacing = all.spacing, w.subset_spacing = all.subset_spacing, w.cloud_points = all.cloud_points;
   for (std::size_t t = 0; t < rank.size(); ++t)
     if (rank[t] == r) w.members.push_back(all.members[t]), w.owned.push_back(all.owned[t]);
   if (!points) return w;
