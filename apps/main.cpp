@@ -212,6 +212,7 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
 int run_denoise(const Options& o) {
   const RunConfig config = RunConfig::load(o.config_file, assignments(o));
   if (o.tiles.size > 0.0 && !o.save_stages.empty()) throw UsageError("--save-stages: not available with --tile-size");
+  if (!(o.tiles.size > 0.0) && !o.tiles.spill.empty()) throw UsageError("--tile-spill: needs --tile-size");
 #ifdef PCSD_WITH_MPI
   if (g_mpi && g_mpi->size() > 1) return run_denoise_ranks(o, config, *g_mpi);
 #endif

@@ -104,6 +104,7 @@ CASE="--tile-size negative" expect 2 "--tile-size" "$out" -- "$PCSD" denoise "$T
 CASE="--tile-size too small" expect 2 "tile size: 1e-300 is too small" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1e-300 --config "$(dirname "$0")/../../configs/tiled.yaml"
 CASE="--tile-size with a global seeding" expect 2 "sampling: tiled runs need" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1
 CASE="--tile-size with --save-stages" expect 2 "--save-stages" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1 --save-stages "$T/st"
+CASE="--tile-spill without --tile-size" expect 2 "--tile-spill: needs --tile-size" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-spill "$T"
 CASE="--tile-spill folder missing" expect 3 "tile spill folder" "$out" -- "$PCSD" denoise "$T/n.ply" -o "$out" --tile-size 1 --tile-spill "$T/no-such-folder" --config "$(dirname "$0")/../../configs/tiled.yaml"
 CASE="noise --sigma -1" expect 2 "--sigma must be a positive number" "$out" -- "$PCSD" noise "$T/n.ply" -o "$out" --sigma -1
 CASE="sample --count 0" expect 2 "--count must be 1 to 1e9 points, not 0" "$out" -- "$PCSD" sample "$DATA/meshes/fandisk.off" -o "$out" --count 0
