@@ -152,15 +152,8 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         sent += index.size();
       }
       summary.set("mpi.points_sent", static_cast<long long>(sent));
-      // Rank 0 keeps its own share like any rank, and the rest of the cloud waits on disk for finish_run.
       work = plan.work(0, &index);
       plan = TilePlan{};
-      for (const Index i : index) {
-        part.points.push_back(run.centred.points[i]);
-        if (run.centred.has_normals()) part.normals.push_back(run.centred.normals[i]);
-      }
-      spilled = std::make_unique<SpilledCloud>(run.centred, spill);
-      run.centred = Cloud{};
     } else {
       mpi.receive_work(work, index, part);
     }
@@ -174,6 +167,14 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         std::unique_ptr<Denoiser> made;
         RunContext ctx;
         if (root) {
+          // Rank 0 keeps its own share like any rank, and the rest of the cloud waits on disk for finish_run
+          // (here, where a full disk is an error every rank agrees on).
+          for (const Index i : index) {
+            part.points.push_back(run.centred.points[i]);
+            if (run.centred.has_normals()) part.normals.push_back(run.centred.normals[i]);
+          }
+          spilled = std::make_unique<SpilledCloud>(run.centred, spill);
+          run.centred = Cloud{};
           summary.set("tiles_this_rank", static_cast<long long>(work.owned.size()));
           ctx = run.context;
         } else {
