@@ -169,10 +169,7 @@ int run_denoise_ranks(const Options& o, const RunConfig& config, const cli::Mpi&
         if (root) {
           // Rank 0 keeps its own share like any rank, and the rest of the cloud waits on disk for finish_run
           // (here, where a full disk is an error every rank agrees on).
-          for (const Index i : index) {
-            part.points.push_back(run.centred.points[i]);
-            if (run.centred.has_normals()) part.normals.push_back(run.centred.normals[i]);
-          }
+          part = select_points(run.centred, index);
           spilled = std::make_unique<SpilledCloud>(run.centred, spill);
           run.centred = Cloud{};
           summary.set("tiles_this_rank", static_cast<long long>(work.owned.size()));

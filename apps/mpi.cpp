@@ -122,13 +122,11 @@ void Mpi::receive_work(TileWork& work, std::vector<Index>& index, Cloud& points)
   receive(work.owned, sizes[1], 0);
   index.resize(sizes[2]);
   receive(index.data(), index.size(), MPI_UINT32_T, 0);
-  auto receive_points = [&](Points& into) {
+  auto receive_points = [&](Points& into) {  // straight into place, in send_work's pieces
     into.resize(index.size());
-    for (std::size_t begin = 0; begin < index.size(); begin += kPiece / 4) {
-      Points piece(std::min(index.size(), begin + kPiece / 4) - begin);
-      receive(piece, 0);
-      std::copy(piece.begin(), piece.end(), into.begin() + static_cast<std::ptrdiff_t>(begin));
-    }
+    for (std::size_t begin = 0; begin < index.size(); begin += kPiece / 4)
+      receive(reinterpret_cast<double*>(into.data() + begin), 3 * (std::min(index.size(), begin + kPiece / 4) - begin),
+              MPI_DOUBLE, 0);
   };
   receive_points(points.points);
   points.normals.clear();

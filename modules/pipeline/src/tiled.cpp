@@ -121,19 +121,22 @@ TileWork TilePlan::work(int r, std::vector<Index>* points) const {
   return w;
 }
 
+Cloud select_points(const Cloud& cloud, const std::vector<Index>& indices) {
+  Cloud out;
+  out.points.reserve(indices.size());
+  if (cloud.has_normals()) out.normals.reserve(indices.size());
+  for (const Index i : indices) {
+    PCSD_CHECK(i < cloud.size(), "a selected point index is out of range");
+    out.points.push_back(cloud.points[i]);
+    if (cloud.has_normals()) out.normals.push_back(cloud.normals[i]);
+  }
+  return out;
+}
+
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const Cloud& points, const RunContext& context, Points& out) {
   PCSD_CHECK(out.size() == points.size(), "run_tiles: one output per point held");
-  const TileLoader load = [&points](const std::vector<Index>& members) {
-    Cloud tile;
-    tile.points.reserve(members.size());
-    for (const Index i : members) {
-      PCSD_CHECK(i < points.size(), "a tile's point index is out of range");
-      tile.points.push_back(points.points[i]);
-      if (points.has_normals()) tile.normals.push_back(points.normals[i]);
-    }
-    return tile;
-  };
-  run_tiles(denoiser, work, load, context, out);
+  run_tiles(denoiser, work, [&points](const std::vector<Index>& members) { return select_points(points, members); },
+            context, out);
 }
 
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const TileLoader& load, const RunContext& context, Points& out) {

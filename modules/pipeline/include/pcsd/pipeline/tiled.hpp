@@ -57,6 +57,8 @@ TilePlan plan_tiles(const Denoiser& denoiser, const Cloud& cloud, const RunConte
 /// other entries are left alone). Records `tile.points_processed` (points run, halos included) in
 /// `context.summary`.
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const Cloud& points, const RunContext& context, Points& out);
+/// The points `indices` of `cloud` (with their normals, if it has them), in that order.
+Cloud select_points(const Cloud& cloud, const std::vector<Index>& indices);
 /// The same with the points of each tile (its `members`, ascending) given by `load`.
 using TileLoader = std::function<Cloud(const std::vector<Index>& members)>;
 void run_tiles(const Denoiser& denoiser, const TileWork& work, const TileLoader& load, const RunContext& context, Points& out);
