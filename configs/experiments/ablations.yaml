@@ -19,6 +19,8 @@ ablations:
        note: "eq. (10)'s noise power (c_orig − c_den)² against BM3D's σ²"}
     - {name: pilot_plain_mls, config: ../ablations/pilot_plain_mls.yaml,
        note: "what the Tukey-reweighted pilot buys over the paper's plain least-squares MLS"}
+    - {name: pilot_pcsd, config: ../ablations/pilot_pcsd.yaml,
+       note: "a guide denoised collaboratively (one cheap phase-I pass over the MLS) instead of the MLS alone"}
     - {name: sampling_ess, config: ../ablations/sampling_ess.yaml,
        note: "seeds by effective sample size (eq. 9) against FPS by coverage"}
     - {name: support_forward_search, config: ../ablations/support_forward_search.yaml,
