@@ -1,5 +1,6 @@
 // pcsd — the command line. Exit codes: 0 ok, 2 usage or config error, 3 input/output file error,
 // 1 internal error. Every error is one line on stderr; an output file is complete or not written.
+#include "pcsd/core/allocator.hpp"
 #include "pcsd/core/io.hpp"
 #include "pcsd/core/parallel.hpp"
 #include "pcsd/experiments/experiment.hpp"
@@ -348,6 +349,7 @@ int error(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pcsd::keep_freed_memory();
 #ifdef PCSD_WITH_MPI
   const cli::Mpi mpi(argc, argv);
   g_mpi = &mpi;

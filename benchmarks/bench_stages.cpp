@@ -3,6 +3,7 @@
 // Benchmarks are registered at start-up by looping over the registries, so a variant registered
 // before main() runs is benchmarked too. Data is built outside the timed loops.
 #include "pcsd/aggregation/aggregation.hpp"
+#include "pcsd/core/allocator.hpp"
 #include "pcsd/core/parallel.hpp"
 #include "pcsd/core/random.hpp"
 #include "pcsd/core/registry.hpp"
@@ -101,6 +102,7 @@ void pipeline(benchmark::State& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   register_builtins();
   for (const std::string& name : registry<PatchMatcher>().names())
     benchmark::RegisterBenchmark(("Matcher/" + name).c_str(), matcher, name)->Arg(20)->Arg(60)->Unit(benchmark::kMicrosecond);

@@ -24,8 +24,8 @@ TEST_CASE("the eigensolver helper: dense and Spectra agree, A-orthonormal, never
     if (with_mass) op.mass = Eigen::VectorXd::LinSpaced(400, 0.5, 2.0);
     SpectralSettings dense, sparse;
     dense.eigenvectors = sparse.eigenvectors = 20;
-    dense.dense_below = 1000;
-    sparse.dense_below = 2;
+    dense.dense_per_eigenvector = 1000;
+    sparse.dense_per_eigenvector = 0;
     const SpectralBasis a = spectral_basis(op, dense), b = spectral_basis(op, sparse);
     REQUIRE(a.vectors.cols() == 20);
     REQUIRE(b.vectors.cols() == 20);

@@ -87,7 +87,11 @@ SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings
   }
   SpectralBasis basis;
   basis.mass = op.mass;
-  if (n <= settings.dense_below) {
+  // A dense solve costs O(n³) whatever K; shift-invert Lanczos on a 2K + 1 subspace costs about K
+  // factor solves and reorthogonalisations of length n. On collaborative patches (kNN graphs of 16
+  // overlapping copies of a patch) the two cost the same at n ≈ 50, 110 and 180 for K = 10, 30 and 60;
+  // at K = 30 and n = 200 dense Eigen took 5.1 ms and Spectra 1.2 ms.
+  if (static_cast<double>(n) <= settings.dense_per_eigenvector * static_cast<double>(k)) {
     const Eigen::MatrixXd dense = Eigen::MatrixXd(M);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense);
     if (eig.info() != Eigen::Success) throw Error("dense eigensolver failed on a collaborative patch");

@@ -12,7 +12,7 @@ namespace pcsd {
 /// Settings of the basis, in the `laplacian` section beside the operator's own parameters.
 struct SpectralSettings {
   int eigenvectors = 30;
-  int dense_below = 200;
+  double dense_per_eigenvector = 3.5;
   std::string inner_product = "mass";
   template <class V>
   void visit(V& v) {
@@ -23,8 +23,10 @@ struct SpectralSettings {
       one_of({"mass", "l2"}));
     v("eigenvectors", eigenvectors, "K, the number of eigenvectors kept (paper: ≤ 100; capped at n − 1)",
       at_least(1));
-    v("dense_below", dense_below,
-      "patches with at most this many points use dense Eigen, larger ones Spectra shift-invert", at_least(2));
+    v("dense_per_eigenvector", dense_per_eigenvector,
+      "patches of at most this many points per eigenvector (× K) use dense Eigen, larger ones Spectra "
+      "shift-invert (the two cost the same at about 3.5 K points)",
+      at_least(0));
   }
 };
 
