@@ -65,6 +65,21 @@ void laplacian(benchmark::State& state, const std::string& name) {
   state.counters["points"] = static_cast<double>(pts.cols());
 }
 
+void eigensolver(benchmark::State& state, bool dense) {
+  // The two eigensolvers of spectral_basis on n noisy samples of a curved patch (the aligned members of a
+  // group are samples of one surface), K eigenvectors: where they cost the same sets
+  // laplacian.dense_per_eigenvector.
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const Points p = test::noisy(curved_patch(n, 4), 0.01, 5);
+  Eigen::Matrix3Xd pts(3, static_cast<Eigen::Index>(n));
+  for (std::size_t c = 0; c < n; ++c) pts.col(static_cast<Eigen::Index>(c)) = p[c];
+  const LaplacianOperator op = registry<Laplacian>().create("knn_graph", kDefaults)->build(pts);
+  SpectralSettings settings;
+  settings.eigenvectors = static_cast<int>(state.range(1));
+  settings.dense_per_eigenvector = dense ? 1e9 : 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(spectral_basis(op, settings).eigenvalues.data());
+}
+
 void shrinkage(benchmark::State& state, const std::string& name) {
   Rng rng(7);
   Eigen::VectorXd c(100), oracle(100);
@@ -109,6 +124,10 @@ int main(int argc, char** argv) {
   for (const std::string& name : registry<Laplacian>().names())
     benchmark::RegisterBenchmark(("Laplacian/" + name).c_str(), laplacian, name)
         ->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond);
+  for (const bool dense : {true, false})
+    benchmark::RegisterBenchmark(dense ? "Eigensolver/dense" : "Eigensolver/shift_invert", eigensolver, dense)
+        ->ArgsProduct({{48, 64, 96, 128, 160, 192, 256}, {10, 30, 60}})
+        ->Unit(benchmark::kMillisecond);
   for (const std::string& name : registry<Shrinkage>().names())
     benchmark::RegisterBenchmark(("Shrinkage/" + name).c_str(), shrinkage, name);
   for (const std::string& name : registry<Aggregation>().names())
