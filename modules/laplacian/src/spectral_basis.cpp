@@ -87,10 +87,10 @@ SpectralBasis spectral_basis(const LaplacianOperator& op, const SpectralSettings
   }
   SpectralBasis basis;
   basis.mass = op.mass;
-  // A dense solve costs O(n³) whatever K; shift-invert Lanczos on a 2K + 1 subspace costs about K
-  // factor solves and reorthogonalisations of length n. On collaborative patches (kNN graphs of 16
-  // overlapping copies of a patch) the two cost the same at n ≈ 50, 110 and 180 for K = 10, 30 and 60;
-  // at K = 30 and n = 200 dense Eigen took 5.1 ms and Spectra 1.2 ms.
+  // A dense solve costs O(n³) whatever K; shift-invert Lanczos on a 2K + 1 subspace costs a few times
+  // 2K + 1 solves with the factor and reorthogonalisations of length n. On noisy samples of a curved
+  // patch (pcsd_bench_stages' Eigensolver benchmarks) the two cost the same at n ≈ 55, 105 and 175 for
+  // K = 10, 30 and 60; at K = 30 and n = 192 dense Eigen took 6.9 ms and Spectra 1.5 ms.
   if (static_cast<double>(n) <= settings.dense_per_eigenvector * static_cast<double>(k)) {
     const Eigen::MatrixXd dense = Eigen::MatrixXd(M);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense);
