@@ -71,9 +71,7 @@ void eigensolver(benchmark::State& state, bool dense) {
   // laplacian.dense_per_eigenvector.
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const Points p = test::noisy(curved_patch(n, 4), 0.01, 5);
-  Eigen::Matrix3Xd pts(3, static_cast<Eigen::Index>(n));
-  for (std::size_t c = 0; c < n; ++c) pts.col(static_cast<Eigen::Index>(c)) = p[c];
-  const LaplacianOperator op = registry<Laplacian>().create("knn_graph", kDefaults)->build(pts);
+  const LaplacianOperator op = registry<Laplacian>().create("knn_graph", kDefaults)->build(as_matrix(p));
   SpectralSettings settings;
   settings.eigenvectors = static_cast<int>(state.range(1));
   settings.dense_per_eigenvector = dense ? 1e9 : 0.0;
