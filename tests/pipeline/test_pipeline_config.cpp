@@ -43,6 +43,18 @@ TEST_CASE("phase sections override shared ones key by key", "[pipeline][config]"
   CHECK(config::emit(again.to_yaml()) == config::emit(y));
 }
 
+TEST_CASE("a phase's stage parameters stay in that phase", "[pipeline][config]") {
+  // Stage parameters are YAML nodes; a phase's copy of the shared section must not write through to it.
+  const RunConfig c = from("", {"phase1.sampling.coverage=1", "phase2.laplacian.k=7"});
+  const YAML::Node y = c.to_yaml();
+  CHECK(y["sampling"]["coverage"].as<int>() == 3);
+  CHECK(y["phase1"]["sampling"]["coverage"].as<int>() == 1);
+  CHECK_FALSE(y["phase2"]["sampling"]);
+  CHECK(y["laplacian"]["k"].as<int>() == 10);
+  CHECK(y["phase2"]["laplacian"]["k"].as<int>() == 7);
+  CHECK_FALSE(y["phase1"]["laplacian"]);
+}
+
 TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   CHECK_THROWS_WITH(from("similarity: {max_grop: 4}"), Contains("similarity.max_grop") && Contains("did you mean 'max_group'"));
   CHECK_THROWS_WITH(from("", {"similarity.max_group=0"}), Contains("similarity.max_group (--set)") && Contains(">= 1"));

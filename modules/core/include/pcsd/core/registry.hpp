@@ -38,6 +38,14 @@ struct StageSpec {
 
   StageSpec() = default;
   explicit StageSpec(std::string default_type) : type(std::move(default_type)) {}
+  // A YAML::Node is a handle, and assigning to one writes through to the node it shares: copies share
+  // nothing, or a phase's own parameters (phase1.sampling…) would overwrite the shared section's.
+  StageSpec(const StageSpec& o) : type(o.type), params(YAML::Clone(o.params)) {}
+  StageSpec& operator=(const StageSpec& o) {
+    type = o.type;
+    params.reset(YAML::Clone(o.params));
+    return *this;
+  }
   /// A new instance (params re-validated, so a hand-built spec is checked too).
   std::unique_ptr<I> make() const { return registry<I>().create(type, params); }
 };
