@@ -22,6 +22,25 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// For each column of P, how many columns (itself included) lie within r of it, by a sweep along the
+/// first row (the collaborative patch's widest axis): on a few hundred points, cheaper than building a
+/// k-d tree per group and querying it per point, and the same counts.
+std::vector<std::size_t> neighbours_within(const Eigen::Matrix3Xd& P, double r) {
+  const std::size_t n = static_cast<std::size_t>(P.cols());
+  std::vector<Eigen::Index> order(n);
+  for (std::size_t c = 0; c < n; ++c) order[c] = static_cast<Eigen::Index>(c);
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return P(0, a) < P(0, b); });
+  std::vector<std::size_t> count(n, 1);
+  const double r2 = r * r;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n && P(0, order[b]) - P(0, order[a]) <= r; ++b)
+      if ((P.col(order[a]) - P.col(order[b])).squaredNorm() <= r2) {
+        ++count[static_cast<std::size_t>(order[a])];
+        ++count[static_cast<std::size_t>(order[b])];
+      }
+  return count;
+}
+
 /// One member of a collaborative group (eq. 2): a patch and the transform placing it on the reference.
 struct Member {
   Index centre;
@@ -381,9 +400,7 @@ GroupResult Phase::process(Index seed) const {
   // points) K eigenvectors cannot follow the tangential coordinates, while the rest of the group is sound.
   const double max_move = r0_ + 5.0 * data_.sigma;
   // Density of the support around each point (for the inverse-density weight).
-  Points local(static_cast<std::size_t>(n));
-  for (Eigen::Index c = 0; c < n; ++c) local[static_cast<std::size_t>(c)] = Gl.col(c);
-  const KdTree local_tree(local);
+  const std::vector<std::size_t> density = neighbours_within(Gl, spacing_);
 
   result.estimates.reserve(static_cast<std::size_t>(n));
   EstimateInfo info;
@@ -401,7 +418,7 @@ GroupResult Phase::process(Index seed) const {
       ++result.dropped;
       continue;
     }
-    info.density = static_cast<double>(local_tree.count(local[static_cast<std::size_t>(c)], spacing_));
+    info.density = static_cast<double>(density[static_cast<std::size_t>(c)]);
     info.distance_to_centre = (guide[i] - guide[group[j].centre]).norm();
     info.member_distance = group[j].distance;
     info.in_reference = j == 0;
