@@ -76,8 +76,10 @@ void KdTree::knn(const Vec3& q, std::size_t k, std::vector<Neighbor>& out) const
   out.clear();
   k = std::min(k, points_.size());
   if (k == 0) return;
-  std::vector<std::size_t> idx(k);
-  std::vector<double> d2(k);
+  // Per-thread scratch: knn runs ~10⁶ times a run (kNN graphs of every group), mostly for small k.
+  thread_local std::vector<std::size_t> idx;
+  thread_local std::vector<double> d2;
+  idx.resize(k), d2.resize(k);
   nanoflann::KNNResultSet<double, std::size_t> result(k);
   result.init(idx.data(), d2.data());
   impl_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());

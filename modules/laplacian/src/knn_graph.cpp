@@ -2,6 +2,7 @@
 
 #include "pcsd/core/kdtree.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -13,12 +14,13 @@ LaplacianOperator KnnGraphLaplacian::build(const Eigen::Matrix3Xd& points) const
   for (Eigen::Index i = 0; i < n; ++i) pts[static_cast<std::size_t>(i)] = points.col(i);
   const KdTree tree(pts);
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(params_.k) + 1, pts.size());
-  std::vector<std::vector<Neighbor>> nbrs(pts.size());
+  std::vector<Neighbor> nn, nbrs(pts.size() * k);  // point i's neighbours at [i k, (i + 1) k)
   double mean_dist = 0.0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    tree.knn(pts[i], k, nbrs[i]);
-    for (const Neighbor& nb : nbrs[i])
+    tree.knn(pts[i], k, nn);
+    std::copy(nn.begin(), nn.end(), nbrs.begin() + static_cast<std::ptrdiff_t>(i * k));
+    for (const Neighbor& nb : nn)
       if (nb.index != i) mean_dist += std::sqrt(nb.dist2), ++count;
   }
   mean_dist = count ? mean_dist / static_cast<double>(count) : 0.0;
@@ -28,7 +30,8 @@ LaplacianOperator KnnGraphLaplacian::build(const Eigen::Matrix3Xd& points) const
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(2 * pts.size() * k);
   for (std::size_t i = 0; i < pts.size(); ++i)
-    for (const Neighbor& nb : nbrs[i]) {
+    for (std::size_t j = i * k; j < (i + 1) * k; ++j) {
+      const Neighbor& nb = nbrs[j];
       if (nb.index == i) continue;
       const double w = std::exp(-nb.dist2 * inv);
       triplets.emplace_back(static_cast<int>(i), static_cast<int>(nb.index), w);
