@@ -127,3 +127,29 @@ TEST_CASE("surface sampling is area-uniform", "[metrics]") {
   for (const auto& p : s) in_second += p.x() >= 10.0 ? 1 : 0;
   CHECK(static_cast<double>(in_second) / s.size() == Approx(0.75).margin(0.01));
 }
+
+TEST_CASE("sampled points and the noise added to them are independent for the same seed", "[metrics]") {
+  // `pcsd sample --seed s` then `pcsd noise --seed s` (the benchmark scripts' inputs): with one shared
+  // stream each point's noise was a function of the numbers that placed it, correlated with its
+  // position by up to −0.19 here.
+  Mesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const std::size_t n = 20000;
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const Points clean = sample_surface(m, n, seed);
+    const Points noisy = add_gaussian_noise(clean, 1.0, seed);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 2; ++b) {
+        double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const double x = noisy[i](a) - clean[i](a), y = clean[i](b);
+          sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+        }
+        const double N = static_cast<double>(n);
+        const double r = (sxy / N - sx / N * sy / N) / std::sqrt((sxx / N - sx * sx / (N * N)) * (syy / N - sy * sy / (N * N)));
+        INFO("seed " << seed << ": noise coordinate " << a << " against position coordinate " << b);
+        CHECK(std::abs(r) < 5.0 / std::sqrt(N));  // 5 standard errors of a zero correlation
+      }
+  }
+}

@@ -81,7 +81,10 @@ Points sample_surface(const Mesh& mesh, std::size_t n, std::uint64_t seed) {
   Points out;
   if (!(total > 0.0)) return out;
   out.reserve(n);
-  Rng rng(seed);
+  // A stream of its own: add_gaussian_noise draws stream 0, three uniforms per point as this loop does,
+  // so with the same seed each point's noise was a function of the numbers that placed it (the noise's
+  // correlation with the position reached −0.19 on a square, and σ̂ on a sampled box read 0.51–0.75σ).
+  Rng rng(seed, 0x5A3D);
   for (std::size_t i = 0; i < n; ++i) {
     const double u = rng.uniform() * total;
     const std::size_t t = std::min<std::size_t>(

@@ -54,7 +54,8 @@ RigidTransform align_to_surface(const Points& points, const MeshDistance& surfac
 
 ErrorReport evaluate(const Points& points, const Mesh& reference, const EvalOptions& options = {});
 
-/// n points uniformly distributed over the mesh's area, deterministic for a seed.
+/// n points uniformly distributed over the mesh's area, deterministic for a seed, and independent of the
+/// noise functions' draws (metrics/noise.hpp) for the same seed.
 Points sample_surface(const Mesh& mesh, std::size_t n, std::uint64_t seed);
 
 }  // namespace pcsd
