@@ -85,3 +85,22 @@ TEST_CASE("the noise estimate stays within 20% where the first rungs' balls lie 
     CHECK(estimate == Approx(sigma).epsilon(0.2));
   }
 }
+
+TEST_CASE("the noise estimate stays within 20% where the shape departs from a quadric faster than the noise", "[noise][data]") {
+  // cheese's (8,629) and femur's (3,897) vertices at 2% of the size: the ball of the first wide rung spans
+  // the noise (its point count grows like an area), but the next rung's fit adds the shape's misfit and
+  // reads more than 1.3× as much. The ladder used to climb on and came out at 15σ and 3.0σ.
+  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
+                                                                          : std::vector<std::uint64_t>{1, 2, 3};
+  for (const char* name : {"cheese", "femur"}) {
+    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
+    const double sigma = 0.02 * BoundingBox::of(mesh.vertices).largest_side();
+    for (const std::uint64_t seed : seeds) {
+      const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
+      const KdTree tree(noisy);
+      const double estimate = estimate_noise_sigma(noisy, tree, 2);
+      INFO(name << " sigma " << sigma << " seed " << seed << " estimate " << estimate);
+      CHECK(estimate == Approx(sigma).epsilon(0.2));
+    }
+  }
+}

@@ -262,10 +262,15 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     // passed (σ̂ = 0.07–0.25σ): blade, bunny and armadillo's vertices at 4%, 10⁵ samples of blade at
     // 0.5–4% and of elephant and cow at 2%; the run then barely denoised (blade's vertices at 4%: MSE
     // 0.88× the input's, 0.55× with the true σ).
+    // Where the count can be read (≥ kMinPoints points) and grows like an area, the ball spans the
+    // noise, and a larger scale on the next rung is the shape's departure from a quadric, not
+    // truncation: the rung is the noise scale whatever the next one reads. Climbing on from it read
+    // misfit: vertices at 2% of the size gave σ̂ = 15σ on cheese, 3.0σ on femur, 2.2σ on homer, and
+    // the run returned cheese at 2.8× its input's MSE.
     double next_count = 0.0;
     const double next = residual_scale(R * kGrowth, next_count);
     const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count;
-    if (wide && !inside_noise && next < 1.3 * sigma) return at_width();
+    if (wide && !inside_noise && (next < 1.3 * sigma || count >= kMinPoints)) return at_width();
     if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
     sigma = next;
