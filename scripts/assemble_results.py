@@ -8,7 +8,7 @@ import os
 import shutil
 import sys
 
-ORDER = ["table1_fandisk", "ablations", "noise_sweep", "outliers", "real_scans"]
+ORDER = ["table1_fandisk", "ablations", "noise_sweep", "generalisation", "outliers", "real_scans"]
 
 
 def main():
