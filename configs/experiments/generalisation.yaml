@@ -1,8 +1,8 @@
 name: generalisation
 description: >
   The default config on twenty CGAL sample models that no other experiment uses, none of which any default was
-  chosen on: CAD and organic, open and closed, coarse (1,165 vertices) to dense (17,495), thin structures
-  (knot1's tube, bones) among them. Nearly clean (0.1%) to heavy (4%) noise, relative to each model's largest
+  chosen on: CAD and organic, open and closed, coarse (1,165 vertices) to dense (17,495), a thin structure
+  (knot1's tube) among them. Nearly clean (0.1%) to heavy (4%) noise, relative to each model's largest
   bounding-box side (one noise seed).
 models:
   - {mesh: ../../data/meshes/elk.off}
