@@ -7,11 +7,11 @@
 #  - groups capped at the 16 best members, candidates from the W = 200 nearest patches, of which only the 32
 #    with the closest rotation-invariant shape descriptor are aligned by ICP (2.5-3x faster, and as accurate
 #    or better on fandisk, bunny and mech-holes-shark);
-#  - ICP also tries PCA-frame initial alignments (the paper aligns means only). They cost 25–30% of the
-#    run time and hardly matter up to 2% noise (fandisk, 3 seeds at σ = 0.005/0.01/0.02: MSE −0.4/+0.6/−1.8%
+#  - ICP also tries PCA-frame initial alignments (the paper aligns means only). They make a run 25–30%
+#    longer and hardly matter up to 2% noise (fandisk, 3 seeds at σ = 0.005/0.01/0.02: MSE −0.4/+0.6/−1.8%
 #    with means only; five other models at 0.1–2%: −1.3% on average), but where the guide is poor they keep
 #    the matching: at 4% of the size, means only lost 24% on blade and 8% on camel (it won 4–8% on four of
-#    eight models), and 36% on the thinning test's 10⁴-point sphere at σ = 2 spacings (tests/pipeline);
+#    eight models), and 36% on the thinning test's 10⁴-point sphere at σ ≈ 2 spacings (tests/pipeline);
 #  - the MLS pilot is robust (Tukey-reweighted, cut at 3σ): the pcsd output follows its guide's errors,
 #    and this guide neither rounds creases nor smooths away a coarse model's shape as much (final MSE,
 #    one seed, against the plain pilot: fandisk 0.5/1/2% +0.4/−5/−12%; at 0.25/1/2%: mech-holes-shark
