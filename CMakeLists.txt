@@ -25,6 +25,19 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Ceres REQUIRED)
+# Debian's Ceres config imports the static libceres.a, which carries weak copies of Eigen's out-of-line
+# helpers (aligned_malloc, ...) built for SSE2. Built with wider vectors (-march=native, -mavx2), pcsd then
+# took some of its allocations from those copies and freed them with its own inlined AVX code, and crashed
+# in its first eigensolve (docs/performance.md). An executable's own definitions bind before a shared
+# library's, so link the shared libceres beside it when there is one.
+get_target_property(_ceres_configs Ceres::ceres IMPORTED_CONFIGURATIONS)
+foreach(_config IN LISTS _ceres_configs)
+  get_target_property(_ceres_location Ceres::ceres IMPORTED_LOCATION_${_config})
+  string(REGEX REPLACE "\\.a$" "${CMAKE_SHARED_LIBRARY_SUFFIX}" _ceres_shared "${_ceres_location}")
+  if(NOT _ceres_shared STREQUAL _ceres_location AND EXISTS "${_ceres_shared}")
+    set_target_properties(Ceres::ceres PROPERTIES IMPORTED_LOCATION_${_config} "${_ceres_shared}")
+  endif()
+endforeach()
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
