@@ -21,6 +21,10 @@ std::vector<Neighbor> brute_knn(const Points& pts, const Vec3& q, std::size_t k)
   all.resize(std::min(k, all.size()));
   return all;
 }
+
+// The tree's distances and these are the same sums, but a build with FMA (-march=native contracts a*b+c)
+// may round them differently: equal to rounding, not bit for bit. The order checks below stay exact.
+Approx same_dist2(double d2) { return Approx(d2).epsilon(1e-13); }
 }  // namespace
 
 TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") {
@@ -36,9 +40,9 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
       tree.knn(query, k, got);
       const auto want = brute_knn(pts, query, k);
       REQUIRE(got.size() == want.size());
-      for (std::size_t i = 0; i < k; ++i) CHECK(got[i].dist2 == want[i].dist2);
+      for (std::size_t i = 0; i < k; ++i) CHECK(got[i].dist2 == same_dist2(want[i].dist2));
     }
-    CHECK(tree.nearest(query).dist2 == brute_knn(pts, query, 1)[0].dist2);
+    CHECK(tree.nearest(query).dist2 == same_dist2(brute_knn(pts, query, 1)[0].dist2));
     const double r = 0.02 + 0.1 * rng.uniform();
     tree.radius(query, r, got);
     std::vector<Neighbor> want;
@@ -48,7 +52,7 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
     CHECK(tree.count(query, r) == want.size());
     for (std::size_t i = 0; i < got.size(); ++i) {
       CHECK(got[i].index == want[i].index);  // same order: (distance, index)
-      CHECK(got[i].dist2 == want[i].dist2);
+      CHECK(got[i].dist2 == same_dist2(want[i].dist2));
     }
   }
   tree.knn(Vec3::Zero(), 10000, got);
@@ -62,7 +66,7 @@ TEST_CASE("kd-tree queries (knn, radius, count) match brute force", "[kdtree]") 
     const Vec3 query = rng.uniform3();
     const Neighbor n = small_tree.nearest(query);
     CHECK(n.index == brute_knn(small, query, 1)[0].index);
-    CHECK(n.dist2 == brute_knn(small, query, 1)[0].dist2);
+    CHECK(n.dist2 == same_dist2(brute_knn(small, query, 1)[0].dist2));
   }
   const Points twins{Vec3(1, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0)};
   CHECK(KdTree(twins).nearest(Vec3(0, 0, 0.1)).index == 1);
