@@ -70,16 +70,20 @@ def creases(verts, faces, angle):
     return verts[sharp[:, 0]], verts[sharp[:, 1]], np.array(convexity), spacing, normals
 
 
-def signs(p, nearest, verts, faces, face_normals):
-    """Which side of the surface each point is on: the side of the plane of its nearest face, searched among
-    the faces around its nearest vertex (exact point-triangle distances)."""
-    ring = [[] for _ in range(len(verts))]
+def vertex_rings(n_verts, faces):
+    """The faces around each vertex, padded by repeating one of them: n_verts × the largest valence."""
+    ring = [[] for _ in range(n_verts)]
     for f, tri in enumerate(faces):
         for v in tri:
             ring[v].append(f)
     width = max(len(r) for r in ring)
-    padded = np.array([r + [r[0] if r else 0] * (width - len(r)) for r in ring])
-    cand = padded[nearest]                                          # points × width face indices
+    return np.array([r + [r[0] if r else 0] * (width - len(r)) for r in ring])
+
+
+def signs(p, nearest, rings, verts, faces, face_normals):
+    """Which side of the surface each point is on: the side of the plane of its nearest face, searched among
+    the faces around its nearest vertex (exact point-triangle distances)."""
+    cand = rings[nearest]                                           # points × width face indices
     a, b, c = (verts[faces[cand, j]] for j in range(3))
     n = face_normals[cand]
     s = ((p[:, None, :] - a) * n).sum(2)                            # signed plane distances
@@ -116,6 +120,7 @@ def main():
     a, b, convexity, spacing, face_normals = creases(verts, faces, args.angle)
     if len(a) == 0:
         raise SystemExit(f"{args.mesh}: no edge is sharper than {args.angle}° and none is a boundary")
+    rings = vertex_rings(len(verts), faces)
     ab = b - a
     ab2 = np.maximum((ab ** 2).sum(1), 1e-300)
 
@@ -137,7 +142,7 @@ def main():
         _, nearest = chunked_min(p, lambda x: ((verts[None, :, :] - x) ** 2).sum(2), len(verts))
         # Outside the surface near a convex crease, inside near a concave one: both away from a rounded
         # crease, so a rounding bias has one sign whatever the crease.
-        signed = signs(p, nearest, verts, faces, face_normals) * convexity[crease] * dist
+        signed = signs(p, nearest, rings, verts, faces, face_normals) * convexity[crease] * dist
         print(f"{path}: {len(p)} points, MedSq {np.median(dist ** 2):.3e}, MSE {np.mean(dist ** 2):.3e}")
         print("  crease distance   points     MedSq   signed mean   spread   (signed: + outside a convex crease, inside a concave one)")
         for lo, hi in zip(BUCKETS[:-1], BUCKETS[1:]):
