@@ -7,6 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 
 #include <algorithm>
 #include <limits>
@@ -135,13 +137,18 @@ TEST_CASE("parallel_for gives the same result for any thread count and reports t
     } catch (const std::runtime_error& e) {
       CHECK(std::string(e.what()) == "fail 29");
     }
-    // After a failure no new chunk starts: a cancelled run does not finish its work first.
+    // After a failure no new chunk starts: a cancelled run does not finish its work first. The other
+    // items take 200 µs each, so that the throw's unwinding (slow the first time, and the thread may be
+    // descheduled under a loaded ctest -j) is short against them: with instant items, another thread
+    // once ran all 100 000 before the failure was recorded. Without the cancellation this takes 10 s
+    // at 2 threads and runs all 100 000.
     std::atomic<std::size_t> ran{0};
     CHECK_THROWS(parallel_for(100000, threads, [&](std::size_t i) {
       ++ran;
       if (i == 10) throw std::runtime_error("stop");
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }));
-    CHECK(ran.load() < 1000);
+    CHECK(ran.load() < 5000);
   }
 }
 
