@@ -34,12 +34,18 @@ def parse_off(path):
     head = lines[0][1:] if len(lines[0]) > 1 else lines[1]
     start = 1 if len(lines[0]) > 1 else 2
     nv, nf = int(head[0]), int(head[1])
+    if len(lines) < start + nv + nf:
+        raise ValueError(f"the header promises {nv} vertices and {nf} faces, the file holds {len(lines) - start} lines")
     verts = np.array([ln[:3] for ln in lines[start:start + nv]], float)
     faces = []
     for ln in lines[start + nv:start + nv + nf]:
         k = int(ln[0])
         poly = [int(x) for x in ln[1:1 + k]]
+        if len(poly) != k or k < 3 or not all(0 <= v < nv for v in poly):
+            raise ValueError(f"face '{' '.join(ln)}' is not a polygon on the {nv} vertices")
         faces += [[poly[0], poly[i], poly[i + 1]] for i in range(1, k - 1)]  # fan-triangulate polygons
+    if not faces:
+        raise ValueError("no faces")
     return verts, np.array(faces)
 
 

@@ -45,4 +45,11 @@ if /usr/bin/python3 "$SCRIPT" "$DATA/meshes/cube.off" "$T/cloud.xyz" >"$T/out" 2
   fail "a 3-column file was accepted"
 fi
 grep -q "expected 'x y z distance'" "$T/err" || fail "bad file: $(cat "$T/err")"
+# A face naming a vertex the mesh does not have: one error line, non-zero exit.
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' >"$T/badface.off"
+if /usr/bin/python3 "$SCRIPT" "$T/badface.off" "$T/cube.txt" >"$T/out" 2>"$T/err"; then
+  fail "a face on a missing vertex was accepted"
+fi
+[ "$(wc -l <"$T/err")" = 1 ] && grep -q "badface.off: malformed OFF file (face '3 0 1 7'" "$T/err" ||
+  fail "bad mesh: $(cat "$T/err")"
 finish crease_errors
