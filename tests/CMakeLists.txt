@@ -24,3 +24,4 @@ endif()
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME crease_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_crease_errors.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(crease_errors PROPERTIES SKIP_RETURN_CODE 77)  # without Debian's python3-numpy
+add_test(NAME assemble_results COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_assemble_results.sh $<TARGET_FILE:pcsd> ${PROJECT_SOURCE_DIR}/data)
