@@ -68,7 +68,8 @@ def assemble(src, docs):
         raise Failure(f"{src}: not a folder of experiment results")
     target = os.path.join(docs, "results.md")
     notes, old = previous_version(target)
-    names = ORDER + sorted(set(os.listdir(src)) - set(ORDER))
+    # Custom experiments too: those in EXPERIMENTS_DIR and those the previous version holds.
+    names = ORDER + sorted((set(os.listdir(src)) | set(old)) - set(ORDER))
     fresh = [n for n in names if os.path.exists(os.path.join(src, n, "results.md"))]
     kept = [n for n in names if n not in fresh and n in old]
     missing = [n for n in ORDER if n not in fresh and n not in kept]

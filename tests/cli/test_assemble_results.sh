@@ -25,6 +25,10 @@ old table 1
 ## ablations
 
 | ablation row | kept |
+
+## my_sweep
+
+a custom experiment, not rerun
 MD
 printf 'stale' >"$T/docs/figures/table1_fandisk__gone.png"
 printf 'old figure' >"$T/docs/figures/ablations__a.png"
@@ -37,13 +41,14 @@ R="$T/docs/results.md"
 grep -qx "A hand-written note." "$R" || fail "the notes were dropped"
 grep -qx "$BEGIN" "$R" || fail "the notes marker was dropped"
 grep -qx "| ablation row | kept |" "$R" || fail "the ablations section (not rerun) was dropped"
-grep -q "Kept from the previous version (not rerun for this one): \`ablations\`\." "$R" || fail "kept sections not listed"
+grep -q "Kept from the previous version (not rerun for this one): \`ablations\`, \`my_sweep\`\." "$R" || fail "kept sections not listed"
+grep -qx "a custom experiment, not rerun" "$R" || fail "the custom experiment's section (not rerun) was dropped"
 grep -q "Not in this version .*\`noise_sweep\`, \`generalisation\`, \`real_scans\`\." "$R" || fail "missing sections not listed"
 grep -q "old table 1" "$R" && fail "the rerun table1_fandisk section kept its old text"
 grep -qx "new table 1" "$R" || fail "the rerun table1_fandisk section is missing"
 grep -qx "### fandisk" "$R" || fail "headings not shifted one level down"
 grep -qx "new outliers" "$R" || fail "the new outliers section is missing"
-[ "$(grep -n '^## ' "$R" | cut -d: -f2 | tr '\n' ' ')" = "## table1_fandisk ## ablations ## outliers " ] ||
+[ "$(grep -n '^## ' "$R" | cut -d: -f2 | tr '\n' ' ')" = "## table1_fandisk ## ablations ## outliers ## my_sweep " ] ||
   fail "sections out of order: $(grep '^## ' "$R" | tr '\n' ' ')"
 [ "$(cat "$T/docs/figures/table1_fandisk__mse.png")" = png ] || fail "the new figure was not copied"
 [ -e "$T/docs/figures/table1_fandisk__gone.png" ] && fail "the rerun experiment's old figure was kept"
