@@ -100,17 +100,19 @@ def assemble(src, docs):
         text = "\n".join("#" + line if line.startswith("#") else line for line in text.splitlines())
         parts.append(text + "\n")
         for png in sorted(glob.glob(os.path.join(folder, "*.png"))):
-            copies.append((png, f"{name}__{os.path.basename(png)}"))
-            parts.append(f"![{os.path.basename(png)[:-4]}](figures/{name}__{os.path.basename(png)})\n")
+            copy = f"{name}__{os.path.basename(png)}"
+            copies.append((png, copy))
+            parts.append(f"![{os.path.basename(png)[:-4]}](figures/{copy})\n")
 
     try:
         os.makedirs(figures, exist_ok=True)
     except OSError as e:
         raise Failure(f"{figures}: cannot create: {e}")
     # A rerun experiment's figures replace its old ones, including those it no longer draws.
+    drawn = {copy for _, copy in copies}
     for name in fresh:
         for stale in glob.glob(os.path.join(figures, f"{glob.escape(name)}__*.png")):
-            if os.path.basename(stale) not in {c[1] for c in copies}:
+            if os.path.basename(stale) not in drawn:
                 try:
                     os.remove(stale)
                 except OSError as e:
