@@ -104,3 +104,21 @@ TEST_CASE("the noise estimate stays within 20% where the shape departs from a qu
     }
   }
 }
+
+TEST_CASE("the noise estimate stays within 20% on a thin tube whose radius is a few σ", "[noise][data]") {
+  // knot1's (3,200) vertices at 2% of the size: a tube of radius ≈ 3.75σ bends into the ball, so the
+  // point count of the first wide rung grows faster than an area (×2.36 per rung) while its scale stays
+  // put (×1.13). Taken for a ball inside the noise, the ladder climbed into the tube's cross-section on
+  // seed 1 (3.95σ; seeds 2 and 3 read 0.96σ and 0.99σ, on the edge of the same test).
+  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
+                                                                          : std::vector<std::uint64_t>{1, 2, 3};
+  const Mesh mesh = io::read_mesh(test::data_file("meshes/knot1.off"));
+  const double sigma = 0.02 * BoundingBox::of(mesh.vertices).largest_side();
+  for (const std::uint64_t seed : seeds) {
+    const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
+    const KdTree tree(noisy);
+    const double estimate = estimate_noise_sigma(noisy, tree, 2);
+    INFO("knot1 sigma " << sigma << " seed " << seed << " estimate " << estimate);
+    CHECK(estimate == Approx(sigma).epsilon(0.2));
+  }
+}

@@ -267,9 +267,17 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     // truncation: the rung is the noise scale whatever the next one reads. Climbing on from it read
     // misfit: vertices at 2% of the size gave σ̂ = 15σ on cheese, 3.0σ on femur, 2.2σ on homer, and
     // the run returned cheese at 2.8× its input's MSE.
+    // Inside the slab the truncated scale grows with the ball as well (×1.4 per rung), where a surface's
+    // stays put, so the rung is inside the noise only when count and scale together grow past the
+    // midpoint of a surface's (×1.4², ×1) and the slab's (×1.4³, ×1.4): a product above ×1.4³. A thin
+    // tube bends into the ball and its count grows faster than an area: knot1's vertices at 2% of the
+    // size (tube radius ≈ 3.75σ) read ×2.36 in count and ×1.13 in scale on the first wide rung, and the
+    // count test alone climbed into the tube's cross-section: σ̂ = 3.95σ, and the run returned the
+    // cloud at 1.6× its input's MSE (0.23× with this test).
     double next_count = 0.0;
     const double next = residual_scale(R * kGrowth, next_count);
-    const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count;
+    const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count &&
+                              next_count * next > std::pow(kGrowth, 3.0) * count * sigma;
     if (wide && !inside_noise && (next < 1.3 * sigma || count >= kMinPoints)) return at_width();
     if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
