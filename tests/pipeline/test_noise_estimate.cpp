@@ -106,7 +106,7 @@ TEST_CASE("the noise estimate stays within 20% where the shape departs from a qu
 }
 
 TEST_CASE("the noise estimate stays within 20% on a thin tube whose radius is a few σ", "[noise][data]") {
-  // knot1's (3,200) vertices at 2% of the size: a tube of radius ≈ 3.75σ bends into the ball, so the
+  // knot1's (3,200) vertices at 2% of the size: a tube of radius ≈ 4σ bends into the ball, so the
   // point count of the first wide rung grows faster than an area (×2.36 per rung) while its scale stays
   // put (×1.13). Taken for a ball inside the noise, the ladder climbed into the tube's cross-section on
   // seed 1 (3.95σ; seeds 2 and 3 read 0.96σ and 0.99σ, on the edge of the same test).

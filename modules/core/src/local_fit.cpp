@@ -271,7 +271,7 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     // stays put, so the rung is inside the noise only when count and scale together grow past the
     // midpoint of a surface's (×1.4², ×1) and the slab's (×1.4³, ×1.4): a product above ×1.4³. A thin
     // tube bends into the ball and its count grows faster than an area: knot1's vertices at 2% of the
-    // size (tube radius ≈ 3.75σ) read ×2.36 in count and ×1.13 in scale on the first wide rung, and the
+    // size (tube radius ≈ 4σ) read ×2.36 in count and ×1.13 in scale on the first wide rung, and the
     // count test alone climbed into the tube's cross-section: σ̂ = 3.95σ, and the run returned the
     // cloud at 1.6× its input's MSE (0.23× with this test).
     double next_count = 0.0;
