@@ -14,6 +14,28 @@
 
 using namespace pcsd;
 
+namespace {
+
+/// Noise seeds 1–3; the sanitizer run (PCSD_TEST_QUICK) takes seed 1 only: the same code on the same data.
+std::vector<std::uint64_t> noise_seeds() {
+  return std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1} : std::vector<std::uint64_t>{1, 2, 3};
+}
+
+/// The estimate on a CGAL mesh's vertices with noise at `level` × its largest side is within 20%, each seed.
+void check_vertices(const char* name, double level) {
+  const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
+  const double sigma = level * BoundingBox::of(mesh.vertices).largest_side();
+  for (const std::uint64_t seed : noise_seeds()) {
+    const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
+    const KdTree tree(noisy);
+    const double estimate = estimate_noise_sigma(noisy, tree, 2);
+    INFO(name << " sigma " << sigma << " seed " << seed << " estimate " << estimate);
+    CHECK(estimate == Approx(sigma).epsilon(0.2));
+  }
+}
+
+}  // namespace
+
 TEST_CASE("the noise estimate is within 20% on a sphere, a cube and a plane, from nearly clean (σ = 0.1% of the size) to 2%", "[noise]") {
   for (int shape = 0; shape < 3; ++shape)
     for (double sigma : {0.001, 0.0025, 0.005, 0.01, 0.02}) {
@@ -48,8 +70,7 @@ TEST_CASE("the noise estimate is within 20% on fandisk, bunny and mech-holes-sha
   // Table 1's σ on fandisk (three noise seeds), the same relative levels (0.5, 1, 2% of the largest side)
   // on two other CGAL models. Mesh vertices, as the harness uses them. The sanitizer run (PCSD_TEST_QUICK)
   // takes one seed: the same code on the same data, at a third of its ~9 instrumented minutes.
-  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
-                                                                          : std::vector<std::uint64_t>{1, 2, 3};
+  const std::vector<std::uint64_t> seeds = noise_seeds();
   for (const char* name : {"fandisk", "bunny00", "mech-holes-shark"}) {
     const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
     const double side = std::string(name) == "fandisk" ? 1.0 : BoundingBox::of(mesh.vertices).largest_side();
@@ -90,19 +111,7 @@ TEST_CASE("the noise estimate stays within 20% where the shape departs from a qu
   // cheese's (8,629) and femur's (3,897) vertices at 2% of the size: the ball of the first wide rung spans
   // the noise (its point count grows like an area), but the next rung's fit adds the shape's misfit and
   // reads more than 1.3× as much. The ladder used to climb on and came out at 15σ and 3.0σ.
-  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
-                                                                          : std::vector<std::uint64_t>{1, 2, 3};
-  for (const char* name : {"cheese", "femur"}) {
-    const Mesh mesh = io::read_mesh(test::data_file(std::string("meshes/") + name + ".off"));
-    const double sigma = 0.02 * BoundingBox::of(mesh.vertices).largest_side();
-    for (const std::uint64_t seed : seeds) {
-      const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
-      const KdTree tree(noisy);
-      const double estimate = estimate_noise_sigma(noisy, tree, 2);
-      INFO(name << " sigma " << sigma << " seed " << seed << " estimate " << estimate);
-      CHECK(estimate == Approx(sigma).epsilon(0.2));
-    }
-  }
+  for (const char* name : {"cheese", "femur"}) check_vertices(name, 0.02);
 }
 
 TEST_CASE("the noise estimate stays within 20% on a thin tube whose radius is a few σ", "[noise][data]") {
@@ -110,15 +119,5 @@ TEST_CASE("the noise estimate stays within 20% on a thin tube whose radius is a 
   // point count of the first wide rung grows faster than an area (×2.36 per rung) while its scale stays
   // put (×1.13). Taken for a ball inside the noise, the ladder climbed into the tube's cross-section on
   // seed 1 (3.95σ; seeds 2 and 3 read 0.96σ and 0.99σ, on the edge of the same test).
-  const std::vector<std::uint64_t> seeds = std::getenv("PCSD_TEST_QUICK") ? std::vector<std::uint64_t>{1}
-                                                                          : std::vector<std::uint64_t>{1, 2, 3};
-  const Mesh mesh = io::read_mesh(test::data_file("meshes/knot1.off"));
-  const double sigma = 0.02 * BoundingBox::of(mesh.vertices).largest_side();
-  for (const std::uint64_t seed : seeds) {
-    const Points noisy = add_gaussian_noise(mesh.vertices, sigma, seed);
-    const KdTree tree(noisy);
-    const double estimate = estimate_noise_sigma(noisy, tree, 2);
-    INFO("knot1 sigma " << sigma << " seed " << seed << " estimate " << estimate);
-    CHECK(estimate == Approx(sigma).epsilon(0.2));
-  }
+  check_vertices("knot1", 0.02);
 }
