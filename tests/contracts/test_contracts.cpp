@@ -93,6 +93,41 @@ TEST_CASE("contract: every matcher recovers rotations up to 30° and translation
         }
 }
 
+TEST_CASE("contract: every matcher's alignment is the same whatever the cloud's units", "[contract][similarity]") {
+  setup();
+  // Power-of-two scales are exact in floating point, so a matcher without a length hidden in its
+  // constants returns the same rotation and the translation and distance scaled. The quadratic matcher
+  // once damped its rotation steps by the mean of a diagonal that mixed lengths with plain numbers: at
+  // 2⁻²⁰ the rotation barely moved from its first guess.
+  const Points ref = curved_patch(300, 1);
+  const Eigen::AngleAxisd rot(12 * 3.14159265358979 / 180, Vec3(1, 2, 3).normalized());
+  const Vec3 shift(-4.7, 0.1, 0.2);
+  Rng rng(7);
+  Points base = ref;
+  for (const Vec3& x : curved_patch(300, 99)) base.push_back(rot * x + shift + Vec3(0.002 * rng.normal3()));
+  std::vector<Index> ri, ci;
+  for (Index i = 0; i < 300; ++i) ri.push_back(i), ci.push_back(300 + i);
+  for (const std::string& name : registry<PatchMatcher>().names()) {
+    const auto matcher = registry<PatchMatcher>().create(name, kDefaults);
+    auto align = [&](double s) {
+      Points cloud = base;
+      for (Vec3& x : cloud) x *= s;
+      const KdTree tree(cloud);
+      const auto model = matcher->prepare_cloud(cloud, tree, 0.002 * s, 1);
+      return matcher->align(*model, *matcher->prepare(*model, ri), ci, kNoLimit);
+    };
+    const Alignment unit = align(1.0);
+    for (const double s : {std::ldexp(1.0, -20), std::ldexp(1.0, 10)}) {
+      INFO(name << " scale=" << s);
+      const Alignment scaled = align(s);
+      CHECK(scaled.converged == unit.converged);
+      CHECK((scaled.transform.R - unit.transform.R).norm() < 1e-9);
+      CHECK((scaled.transform.t / s - unit.transform.t).norm() < 1e-9 * shift.norm());
+      CHECK(scaled.distance / s == Approx(unit.distance).epsilon(1e-9));
+    }
+  }
+}
+
 TEST_CASE("contract: every matcher's distance separates different shapes", "[contract][similarity]") {
   setup();
   const Points ref = curved_patch(300, 1);

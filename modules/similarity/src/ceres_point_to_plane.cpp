@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcsd {
@@ -59,17 +60,20 @@ Alignment CeresPointToPlaneMatcher::align(const CloudModel& model, const Referen
   Vec3 centre = Vec3::Zero();
   for (std::size_t i = 0; i < candidate.size(); ++i) cand[i] = m.cloud[candidate[i]], centre += cand[i];
   centre /= static_cast<double>(cand.size());
+  // Ceres works in units of the patch's extent: its tolerances and trust region are plain numbers, and
+  // the rotation is one, so lengths in model units would make the solve depend on the cloud's units.
+  const double L = std::max(ref.extent, 1e-300);
   Points centred(cand.size());
-  for (std::size_t i = 0; i < cand.size(); ++i) centred[i] = cand[i] - centre;
+  for (std::size_t i = 0; i < cand.size(); ++i) centred[i] = (cand[i] - centre) / L;
   const Vec3 o = ref.origin;
 
-  // y = R(aa) (x − centre) + o + t: both patches centred, so the blocks are well conditioned anywhere.
+  // y = R(aa) (x − centre) + o + L t: both patches centred, so the blocks are well conditioned anywhere.
   double aa[3] = {0, 0, 0}, t[3] = {0, 0, 0};
   std::vector<Correspondence> corr(cand.size());
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  const double scale = params_.loss_scale * (m.sigma > 0.0 ? m.sigma : 0.01 * ref.extent);
+  const double scale = params_.loss_scale * (m.sigma > 0.0 ? m.sigma / L : 0.01);
   std::unique_ptr<ceres::LossFunction> loss;
   if (params_.loss == "huber") loss = std::make_unique<ceres::HuberLoss>(scale);
   if (params_.loss == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(scale);
@@ -90,21 +94,21 @@ Alignment CeresPointToPlaneMatcher::align(const CloudModel& model, const Referen
     for (std::size_t i = 0; i < cand.size(); ++i) {
       const Vec3 x = st.T(cand[i]);
       const Index j = ref.tree->nearest(x).index;
-      corr[i].q = ref.points[j] - o;
+      corr[i].q = (ref.points[j] - o) / L;
       corr[i].n = ref.surface[j].normal;
-      // The cost Ceres minimises: the robust loss of the squared residual.
-      const double r = corr[i].n.dot(x - ref.points[j]);
+      // The cost Ceres minimises: the robust loss of the squared residual, back in model units.
+      const double r = corr[i].n.dot(x - ref.points[j]) / L;
       double rho[3] = {r * r, 1.0, 0.0};
       if (loss) loss->Evaluate(r * r, rho);
-      cost += rho[0];
+      cost += L * L * rho[0];
     }
     cost /= static_cast<double>(cand.size());
     const Eigen::AngleAxisd start(st.T.R);
-    const Vec3 w = start.angle() * start.axis(), shift = st.T(centre) - o;
+    const Vec3 w = start.angle() * start.axis(), shift = (st.T(centre) - o) / L;
     for (int d = 0; d < 3; ++d) aa[d] = w[d], t[d] = shift[d];
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
-    const Vec3 w_new(aa[0], aa[1], aa[2]), t_new(t[0], t[1], t[2]);
+    const Vec3 w_new(aa[0], aa[1], aa[2]), t_new = L * Vec3(t[0], t[1], t[2]);
     if (!w_new.allFinite() || !t_new.allFinite()) {
       small = true;
       return cost;
@@ -112,7 +116,7 @@ Alignment CeresPointToPlaneMatcher::align(const CloudModel& model, const Referen
     const Mat3 R = rotation_from_vector(w_new);
     const RigidTransform next{R, o + t_new - R * centre};
     small = Eigen::AngleAxisd(next.R * st.T.R.transpose()).angle() < 1e-9 &&
-            (next.t - st.T.t).norm() < 1e-9 * std::max(ref.extent, 1e-300);
+            (next.t - st.T.t).norm() < 1e-9 * L;
     st.T = next;
     return cost;
   };

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcsd {
@@ -68,6 +69,9 @@ Alignment QuadraticDistanceMatcher::align(const CloudModel& model, const Referen
   Points cand(candidate.size());
   for (std::size_t i = 0; i < candidate.size(); ++i) cand[i] = m.cloud[candidate[i]];
   const Vec3 o = ref.origin;
+  // The rotation's unknown in units of the patch's extent, so that A's blocks share a unit and the
+  // damping, relative to its trace, is the same whatever the cloud's size.
+  const double L = std::max(ref.extent, 1e-300);
 
   // One Gauss–Newton step on Σ F(T x) (eq. 1 with the quadratic approximant), linearised as
   // y = x + c × (x − o) + t.
@@ -86,15 +90,18 @@ Alignment QuadraticDistanceMatcher::align(const CloudModel& model, const Referen
         if (w <= 0.0) continue;
         const double r = u->dot(x - f.point);
         Eigen::Matrix<double, 6, 1> J;
-        J << (x - o).cross(*u), *u;
+        J << (x - o).cross(*u) / L, *u;
         A.noalias() += w * J * J.transpose();
         b.noalias() += w * r * J;
         cost += w * r * r;
       }
     }
     cost /= static_cast<double>(cand.size());
-    A.diagonal().array() += params_.damping * A.trace() / 6.0 + 1e-300;
-    const Eigen::Matrix<double, 6, 1> delta = -A.ldlt().solve(b);
+    const double mean_diagonal = A.trace() / 6.0;
+    A.diagonal().array() += params_.damping * mean_diagonal + 1e-300;
+    A.diagonal().head<3>().array() += params_.rotation_damping * mean_diagonal;
+    Eigen::Matrix<double, 6, 1> delta = -A.ldlt().solve(b);
+    delta.head<3>() /= L;
     small = delta.head<3>().norm() < 1e-9 && delta.tail<3>().norm() < 1e-9 * ref.extent;
     if (delta.allFinite()) {
       const Mat3 dR = rotation_from_vector(delta.head<3>());

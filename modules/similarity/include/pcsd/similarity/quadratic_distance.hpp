@@ -10,11 +10,18 @@ class QuadraticDistanceMatcher : public PatchMatcher {
  public:
   struct Params : IcpSettings {
     double damping = 1e-6;
+    // The rotation's steps in units of the reference patch's extent: a spin about the normal of a
+    // flat patch costs almost nothing, and this damping keeps it near its start. 3·10⁻⁴ is what the
+    // matcher applied, before its steps were made unit-free, to models about 1 unit across at a few
+    // thousand points, where every default was chosen (fandisk, Table-1 protocol: MSE within 0.7%).
+    double rotation_damping = 3e-4;
     template <class V>
     void visit(V& v) {
       IcpSettings::visit(v);
       v("damping", damping, "Levenberg–Marquardt damping, relative to the mean diagonal (sliding planes)",
         config::between(0.0, 1.0));
+      v("rotation_damping", rotation_damping, "extra damping of the rotation's steps, relative to the mean diagonal (spins on flat patches)",
+        config::at_least(0.0));
     }
   };
   explicit QuadraticDistanceMatcher(const Params& params) : params_(params) {}
