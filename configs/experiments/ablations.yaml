@@ -39,6 +39,8 @@ ablations:
        note: "what the SURE blend of each group's estimate towards the noisy coordinates buys"}
     - {name: phases_1, set: {pipeline.phases: 1},
        note: "what phase II (regrouping on the phase I output, Wiener) adds over phase I alone"}
+    - {name: phase2_passes_2, set: {pipeline.phase2_passes: 2},
+       note: "a second phase-II pass: regrouping, basis and Wiener oracle on the first pass's output"}
     - {name: group_1, set: {similarity.max_group: 1},
        note: "collaboration itself: groups of one patch, the paper's central claim"}
     - {name: group_4, set: {similarity.max_group: 4},

@@ -56,6 +56,28 @@ TEST_CASE("end to end on a noisy cube: 3x lower error, and edges sharper than ML
   CHECK(mse(near_out, dist) < mse(near_mls, dist));
 }
 
+TEST_CASE("a second phase-II pass starts from the first pass's output and is reported apart", "[pipeline]") {
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  const Points noisy = test::noisy(test::sphere(2500, 1.0, 31), 0.02, 32);
+  const Points one = denoise(small_config({"noise.sigma=0.02"}), Cloud{noisy, {}}, 2, nullptr);
+  RunSummary summary;
+  Points first_pass;
+  const Points two = denoise(small_config({"noise.sigma=0.02", "pipeline.phase2_passes=2"}), Cloud{noisy, {}}, 2,
+                             &summary, [&](const std::string& stage, const Points& p) {
+                               if (stage == "phase2_pass1") first_pass = p;
+                             });
+  INFO(summary.to_text());
+  // The first pass is the single-pass run, to the bit; the second regroups on it, so it moves points.
+  CHECK(first_pass == one);
+  REQUIRE(two.size() == noisy.size());
+  CHECK(two != one);
+  CHECK(std::get<long long>(*summary.find("phase2_pass2.groups")) > 0);
+  CHECK(std::get<long long>(*summary.find("phase2_pass2.points_without_estimate")) == 0);
+  INFO("MSE: noisy " << mse(noisy, dist) << ", one pass " << mse(one, dist) << ", two " << mse(two, dist));
+  CHECK(mse(two, dist) * 3.0 < mse(noisy, dist));
+  CHECK(mse(two, dist) < 1.1 * mse(one, dist));
+}
+
 TEST_CASE("the output does not depend on the thread count", "[pipeline]") {
   const Points noisy = test::noisy(test::sphere(1500, 1.0, 5), 0.02, 6);
   const RunConfig c = small_config({"noise.sigma=auto"});

@@ -63,6 +63,7 @@ TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   CHECK_THROWS_WITH(from("phase1: {window: 3}"), Contains("phase1.window") && Contains("unknown key"));
   CHECK_THROWS_WITH(from("shrinkage: {type: wiener}"), Contains("shrinkage") && Contains("phase1"));
   CHECK_THROWS_WITH(from("", {"pipeline.phases=3"}), Contains("pipeline.phases") && Contains("in [1, 2]"));
+  CHECK_THROWS_WITH(from("", {"pipeline.phase2_passes=0"}), Contains("pipeline.phase2_passes") && Contains("in [1, 8]"));
   CHECK_THROWS_WITH(from("", {"method=nope"}), Contains("method") && Contains("registered: ") && Contains(" mls,") && Contains("pcsd)"));
   // A baseline's section is validated even when another method is selected.
   CHECK_THROWS_WITH(from("mls: {radius: -1}"), Contains("mls.radius"));

@@ -64,6 +64,19 @@ TEST_CASE("a tiled run gives exactly the untiled output, and a halo below the re
   CHECK(differing(narrow, whole) > 0);
 }
 
+TEST_CASE("a second phase-II pass is tile-invariant: the halo grows by its reach", "[pipeline][tiled]") {
+  if (std::getenv("PCSD_TEST_QUICK")) return;  // the sanitizer run has the test above
+  const Cloud noisy{test::noisy(tube(8000, 25), 0.04, 26), {}};
+  const RunConfig config = tiled_config({"noise.sigma=0.04", "pipeline.phase2_passes=2"});
+  const Points whole = denoise(config, noisy, 2, nullptr);
+  RunSummary one_pass, two_passes;
+  denoise(tiled_config({"noise.sigma=0.04"}), noisy, 2, &one_pass, {}, {}, tile_settings(6.0));
+  const Points tiled = denoise(config, noisy, 2, &two_passes, {}, {}, tile_settings(6.0));
+  CHECK(std::get<double>(*two_passes.find("tile.halo")) > std::get<double>(*one_pass.find("tile.halo")));
+  REQUIRE(tiled.size() == whole.size());
+  CHECK(differing(tiled, whole) == 0);
+}
+
 TEST_CASE("a dense cloud's subset and projection are tile-invariant too", "[pipeline][tiled]") {
   // σ ≈ 1.5 spacings: the run takes a random subset at spacing σ and projects the other points onto it.
   if (std::getenv("PCSD_TEST_QUICK")) return;  // the sanitizer run has the test above

@@ -80,18 +80,22 @@ struct PhaseData {
 
 class Phase {
  public:
-  Phase(const PhaseStages& stages, const PhaseData& data, int index, const RunContext& ctx)
-      : st_(stages), data_(data), index_(index), ctx_(ctx), tree_(data.guide) {}
+  Phase(const PhaseStages& stages, const PhaseData& data, int index, const RunContext& ctx, int pass = 1)
+      : st_(stages), data_(data), index_(index), pass_(pass), ctx_(ctx), tree_(data.guide) {}
 
   Points run();
 
  private:
   GroupResult process(Index seed) const;
-  std::string key(const char* what) const { return "phase" + std::to_string(index_ + 1) + "." + what; }
+  std::string name() const {
+    return "phase" + std::to_string(index_ + 1) + (pass_ > 1 ? "_pass" + std::to_string(pass_) : "");
+  }
+  std::string key(const char* what) const { return name() + "." + what; }
 
   const PhaseStages& st_;
   const PhaseData& data_;
   int index_;
+  int pass_;  ///< phase II's passes (pipeline.phase2_passes) after the first are recorded apart
   const RunContext& ctx_;
   KdTree tree_;
   double r0_ = 0, mu_ = 0, spacing_ = 0;
@@ -138,7 +142,8 @@ Points Phase::run() {
   }
   const auto sampler = st_.sampling.make();
 
-  const std::string stage = "phase " + std::to_string(index_ + 1) + " groups";  // for on_progress
+  const std::string stage = "phase " + std::to_string(index_ + 1) + " groups" +
+                            (pass_ > 1 ? " (pass " + std::to_string(pass_) + ")" : "");  // for on_progress
   WeightedMean mean(n);
   std::vector<Index> seeds;
   std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0, dropped = 0;
@@ -547,7 +552,9 @@ double CollaborativeDenoiser::prepare_tiles(const Cloud& cloud, RunContext& ctx,
   // Sizes below that depend on the local density are taken at twice their value for an even sampling
   // (W points lie within √(W/π) spacings); a cloud sparser than that in places needs a wider halo.
   auto disc = [&](double points) { return 2.0 * std::sqrt(points / 3.14159265358979323846) * s; };
-  for (int k = 0; k < params_.pipeline.phases; ++k) {
+  const int passes = params_.pipeline.phases == 2 ? 1 + params_.pipeline.phase2_passes : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    const int k = std::min(pass, 1);
     const PhaseStages& st = params_.phases[static_cast<std::size_t>(k)];
     const std::string where = "phase" + std::to_string(k + 1) + ".sampling";
     const double block = st.sampling.type == "fps" ? st.sampling.params["block"].as<double>() : 0.0;
@@ -603,8 +610,17 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
   if (params_.pipeline.phases == 1) return phase1;
   if (ctx.on_stage) ctx.on_stage("phase1", phase1);
   // Phase II: groups, transforms and basis on the phase-I output, which is also the Wiener oracle.
-  const PhaseData two{phase1, noisy.points, &phase1, ctx.sigma, spacing};
-  return Phase(params_.phases[1], two, 1, ctx).run();
+  // Each further pass (beyond the paper) does the same on the previous pass's output: a cleaner guide
+  // matches and bends the basis less by the noise, and a cleaner oracle makes eq. (10)'s gains closer
+  // to the ideal ones. The coordinates filtered are always the noisy ones.
+  Points guide = std::move(phase1);
+  for (int pass = 1;; ++pass) {
+    const PhaseData two{guide, noisy.points, &guide, ctx.sigma, spacing};
+    Points out = Phase(params_.phases[1], two, 1, ctx, pass).run();
+    if (pass == params_.pipeline.phase2_passes) return out;
+    if (ctx.on_stage) ctx.on_stage("phase2_pass" + std::to_string(pass), out);
+    guide = std::move(out);
+  }
 }
 
 void CollaborativeDenoiser::register_denoiser() {

@@ -26,11 +26,16 @@ namespace pcsd {
 
 struct PipelineSettings {
   int phases = 2;
+  int phase2_passes = 1;
   double thin = 1.0;
   int thin_min_points = 10000;
   template <class V>
   void visit(V& v) {
     v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
+    v("phase2_passes", phase2_passes,
+      "how many times phase II runs; each pass after the first groups, builds its basis and takes its Wiener "
+      "oracle on the previous pass's output (1: the paper)",
+      config::between(1, 8));
     v("thin", thin,
       "if > 0 and the point spacing is below thin × σ (dense scans), the method runs on a random subset with "
       "that spacing and every other point is projected onto a quadric fitted to the denoised subset; the "
