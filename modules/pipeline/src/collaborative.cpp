@@ -610,9 +610,11 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
   if (params_.pipeline.phases == 1) return phase1;
   if (ctx.on_stage) ctx.on_stage("phase1", phase1);
   // Phase II: groups, transforms and basis on the phase-I output, which is also the Wiener oracle.
-  // Each further pass (beyond the paper) does the same on the previous pass's output: a cleaner guide
-  // matches and bends the basis less by the noise, and a cleaner oracle makes eq. (10)'s gains closer
-  // to the ideal ones. The coordinates filtered are always the noisy ones.
+  // Each further pass (beyond the paper) does the same on the previous pass's output; the coordinates
+  // filtered are always the noisy ones. On fandisk the gain is the regrouping and the basis on a cleaner
+  // guide: with phase I's output kept as eq. (10)'s oracle the second pass does as well (σ = 0.02, three
+  // seeds: MSE −2.7% against −2.9%). Where a model's detail is finer than the first pass keeps, the
+  // cleaner guide loses it (2% noise: blade +12%, bull +4%), so one pass is the default.
   Points guide = std::move(phase1);
   for (int pass = 1;; ++pass) {
     const PhaseData two{guide, noisy.points, &guide, ctx.sigma, spacing};

@@ -34,7 +34,7 @@ struct PipelineSettings {
     v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
     v("phase2_passes", phase2_passes,
       "how many times phase II runs; each pass after the first groups, builds its basis and takes its Wiener "
-      "oracle on the previous pass's output (1: the paper)",
+      "oracle on the previous pass's output (1: the paper; like the phase2 section, unused with phases: 1)",
       config::between(1, 8));
     v("thin", thin,
       "if > 0 and the point spacing is below thin × σ (dense scans), the method runs on a random subset with "
