@@ -17,6 +17,12 @@
 #    one seed, against the plain pilot: fandisk 0.5/1/2% +0.4/−5/−12%; at 0.25/1/2%: mech-holes-shark
 #    −4/−2/+0.4%, cow −30/+1/−3%, elephant −41/−10/−9%; cow and elephant at 0.1%: 5.2× and 3.0× the input
 #    MSE instead of 6.2× and 4.4×);
+#  - the pilot projects each point by the widest of three radii (1, 1.25, 1.56 × the σ-aware one) whose
+#    fits agree within ±1 sd (LPA-ICI; pilot.scales: 3). On flat ground the pcsd output follows its guide's
+#    errors, so a guide averaged over more points there pays, and creases stop the ladder: fandisk, 3 seeds
+#    at σ = 0.005/0.01/0.02, MSE −13/−10/−2.5%, MedSq −19/−15/−10%; one seed at 1/2% of the size:
+#    mech-holes-shark −17/−17%, blade −14/−27%, elephant −0.1/+2.8%, cow +0.5/−0.3%, bull +2.3/−1.5%.
+#    Off below 0.2σ/spacing, where σ̂ is a coarse model's misfit (43 of 50 models at 0.1% unchanged).
 #  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
 #    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
 #    mech-holes-shark at 0.25–2%: −0.6 to −6%).
@@ -47,6 +53,7 @@ pipeline:
   thin_min_points: 10000 # but the subset keeps at least this many points
 pilot:
   type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ)
+  scales: 3              # per point the widest of 1, 1.25, 1.56 × that radius its fits agree on (LPA-ICI)
 sampling:
   type: fps
   coverage: 3

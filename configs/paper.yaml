@@ -9,6 +9,7 @@ pipeline:
 pilot:
   type: mls              # step 1: initial estimate by MLS (PCL's in the paper; radius unstated)
   robust: 0              # plain least squares, as PCL's
+  scales: 1              # one radius for every point, as PCL's
 sampling:
   type: fps
   count: 400             # P = 400 collaborative groups

@@ -21,6 +21,8 @@ ablations:
        note: "what the Tukey-reweighted pilot buys over the paper's plain least-squares MLS"}
     - {name: pilot_pcsd, config: ../ablations/pilot_pcsd.yaml,
        note: "a guide denoised collaboratively (one cheap phase-I pass over the MLS) instead of the MLS alone"}
+    - {name: pilot_one_radius, set: {pilot.scales: 1},
+       note: "what the pilot's ladder of radii (LPA-ICI, the widest its fits agree on) buys over one σ-aware radius"}
     - {name: sampling_ess, config: ../ablations/sampling_ess.yaml,
        note: "seeds by effective sample size (eq. 9) against FPS by coverage"}
     - {name: support_forward_search, config: ../ablations/support_forward_search.yaml,

@@ -30,6 +30,21 @@ TEST_CASE("the collaborative method is the default and its sections sit at the r
   CHECK(y["phase2"]["shrinkage"]["type"].as<std::string>() == "wiener");
 }
 
+TEST_CASE("the pilot defaults to the MLS on a ladder of radii; a written MLS pilot reads over that", "[pipeline][config]") {
+  auto pilot = [](const std::string& yaml, std::vector<std::string> sets = {}) { return from(yaml, std::move(sets)).to_yaml()["pilot"]; };
+  CHECK(pilot("")["scales"].as<int>() == 3);
+  CHECK(pilot("pilot: mls")["scales"].as<int>() == 3);
+  const YAML::Node plain = pilot("pilot: {type: mls, robust: 0}");
+  CHECK(plain["scales"].as<int>() == 3);
+  CHECK(plain["robust"].as<double>() == 0.0);
+  CHECK(pilot("", {"pilot.scales=1"})["scales"].as<int>() == 1);
+  // Another denoiser does not inherit MLS keys, and the MLS baseline keeps its own default (one radius).
+  CHECK_FALSE(pilot("pilot: {type: bilateral}")["scales"]);
+  CHECK(from("method: mls").to_yaml()["mls"]["scales"].as<int>() == 1);
+  // A collaborative pilot's own pilot has the same default.
+  CHECK(pilot("pilot: {type: pcsd}")["pilot"]["scales"].as<int>() == 3);
+}
+
 TEST_CASE("phase sections override shared ones key by key", "[pipeline][config]") {
   const RunConfig c = from("similarity: {window: 50, mu: 2}\nphase2: {similarity: {max_group: 1}}");
   const YAML::Node y = c.to_yaml();
@@ -64,6 +79,8 @@ TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   CHECK_THROWS_WITH(from("shrinkage: {type: wiener}"), Contains("shrinkage") && Contains("phase1"));
   CHECK_THROWS_WITH(from("", {"pipeline.phases=3"}), Contains("pipeline.phases") && Contains("in [1, 2]"));
   CHECK_THROWS_WITH(from("", {"pipeline.phase2_passes=0"}), Contains("pipeline.phase2_passes") && Contains("in [1, 8]"));
+  CHECK_THROWS_WITH(from("", {"pilot.neighbourhood=knn"}), Contains("pilot.scales") && Contains("neighbourhood: radius"));
+  CHECK_NOTHROW(from("", {"pilot.neighbourhood=knn", "pilot.scales=1"}));
   CHECK_THROWS_WITH(from("", {"method=nope"}), Contains("method") && Contains("registered: ") && Contains(" mls,") && Contains("pcsd)"));
   // A baseline's section is validated even when another method is selected.
   CHECK_THROWS_WITH(from("mls: {radius: -1}"), Contains("mls.radius"));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace pcsd {
@@ -74,6 +75,31 @@ bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, 
   out.c = c;
   out.quadric = true;
   return true;
+}
+
+double fitted_height_variance(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
+                              const LocalQuadric& fit, const Vec3& x) {
+  // A plane-only fit (weighted PCA) is, for the small slopes of noise, the least-squares plane 1, u, v.
+  const int m = fit.quadric ? 6 : 3;
+  const Vec3 e1 = fit.frame.axes.col(0), e2 = fit.frame.axes.col(1);
+  auto row_of = [&](const Vec3& q) {
+    const Vec3 d = (q - fit.frame.centroid) / fit.scale;
+    const double u = d.dot(e1), v = d.dot(e2);
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1.0, u, v, u * u, u * v, v * v;
+    return row;
+  };
+  Eigen::Matrix<double, 6, 6> A1 = Eigen::Matrix<double, 6, 6>::Zero(), A2 = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t j = 0; j < indices.size(); ++j) {
+    const double w = weights.empty() ? 1.0 : weights[j];
+    const Eigen::Matrix<double, 6, 1> row = row_of(points[indices[j]]);
+    A1.noalias() += w * row * row.transpose();
+    A2.noalias() += w * w * row * row.transpose();
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A1.topLeftCorner(m, m));
+  if (qr.rank() < m) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd t = qr.solve(Eigen::VectorXd(row_of(x).head(m)));
+  return t.dot(A2.topLeftCorner(m, m) * t);
 }
 
 bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k, std::vector<Neighbor>& nn,

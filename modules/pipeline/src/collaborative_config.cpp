@@ -47,6 +47,17 @@ YAML::Node merge(const YAML::Node& shared, const YAML::Node& over, const std::st
   return merged;
 }
 
+/// The pilot's defaults: the robust MLS on a ladder of three radii (LPA-ICI; docs/results.md, "An
+/// adaptive-radius pilot"). A pilot section of the same type is read over them key by key, as a phase's
+/// section is over the shared one; one of another type, or `{type: mls, scales: 1}`, replaces them.
+YAML::Node pilot_section(const YAML::Node& given) {
+  YAML::Node defaults(YAML::NodeType::Map);
+  defaults["type"] = "mls";
+  defaults["scales"] = 3;
+  if (!given.IsDefined() || given.IsNull() || (given.IsScalar() && given.Scalar() == "mls")) return defaults;
+  return merge(defaults, given, "mls");
+}
+
 /// Reads one field from `node`, reporting errors under `path`.`key`.
 template <class T>
 void read_field(const config::Section& where, const char* key, const YAML::Node& node, T& field) {
@@ -65,7 +76,8 @@ CollaborativeParams CollaborativeParams::parse(const config::Section& section, c
   r.accept(kPhaseKeys[0]);
   r.accept(kPhaseKeys[1]);
   r("pipeline", p.pipeline, "pipeline settings");
-  r("pilot", p.pilot, "initial estimate (Algorithm 1, step 1)");
+  r.accept("pilot");
+  read_field(section, "pilot", pilot_section(section.child("pilot").node), p.pilot);
   for_each_shared(p.shared_, [&](const char* key, auto& field) { r(key, field, "shared stage section"); });
   r.finish();
 

@@ -5,6 +5,7 @@
 #include "pcsd/core/config.hpp"
 #include "pcsd/core/denoiser.hpp"
 
+#include <limits>
 #include <string>
 
 namespace pcsd {
@@ -19,6 +20,10 @@ class MlsDenoiser : public Denoiser {
     int order = 2;
     int iterations = 1;
     double robust = 3.0;
+    int scales = 1;
+    double scale_growth = 1.25;
+    double ici = 1.0;
+    double ladder_min_noise = 0.2;
     template <class V>
     void visit(V& v) {
       using namespace config;
@@ -37,14 +42,36 @@ class MlsDenoiser : public Denoiser {
         "robust × σ (× half the first fit's residual scale where that exceeds σ), so points across a crease stop "
         "bending the surface; 0: plain least squares",
         at_least(0.0));
+      v("scales", scales,
+        "radii tried at each point: radius × scale_growth^j, j = 0 … scales − 1. With more than one (and σ known), "
+        "each point is projected by the largest whose fitted height stays within ± ici standard deviations of every "
+        "smaller radius's (LPA-ICI, Katkovnik et al.): wide where the surface is flat, the base radius at creases "
+        "and fine detail; needs neighbourhood: radius",
+        between(1, 16));
+      v("scale_growth", scale_growth, "ratio of consecutive radii of `scales`",
+        Range{1.0, std::numeric_limits<double>::infinity(), true, false});
+      v("ici", ici, "half-width of the confidence intervals compared across `scales`, in standard deviations of "
+        "each fitted height", positive());
+      v("ladder_min_noise", ladder_min_noise,
+        "`scales` apply only where σ is at least this × the median point spacing: on nearly clean coarse models an "
+        "estimated σ is the shape's own misfit, which the wider fits would smooth away",
+        non_negative());
+    }
+    void validate(const config::Section& s) const {
+      if (scales > 1 && neighbourhood != "radius")
+        s.fail("scales", "more than one scale needs neighbourhood: radius (a k-neighbourhood has no ladder of radii)");
     }
   };
   explicit MlsDenoiser(const Params& params) : params_(params) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
-  /// iterations × the radius: each projection reads the points within the radius.
+  /// iterations × the largest radius: each projection reads the points within it.
   double prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const override;
-  /// The fit radius in model units for a cloud of this spacing (σ: context.sigma, 0 if unknown).
+  /// The (smallest) fit radius in model units for a cloud of this spacing (σ: context.sigma, 0 if unknown).
   double radius(double spacing, double sigma) const;
+  /// How many radii of the ladder apply to a cloud of this spacing and σ (1: the base radius alone).
+  int ladder(double spacing, double sigma) const;
+  /// The largest radius a projection may use: radius × scale_growth^(ladder − 1).
+  double largest_radius(double spacing, double sigma) const;
 
  private:
   Params params_;

@@ -39,6 +39,13 @@ inline double tukey_biweight(double u, double w = 1.0) {
 bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
                        double scale, int order, LocalQuadric& out);
 
+/// The variance, in units of the noise variance, of the height that `fit` (made by fit_local_quadric over
+/// `indices` with `weights`) gives above x, for i.i.d. noise on the heights: lᵀ(AᵀWA)⁻¹AᵀW²A(AᵀWA)⁻¹l, A the
+/// design matrix (1, u, v and, for a quadric, u², uv, v²) and l its row at x (uniform weights, at the
+/// centroid: 1/n). The plane's position is taken as exact. NaN when the normal equations are singular.
+double fitted_height_variance(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
+                              const LocalQuadric& fit, const Vec3& x);
+
 /// The order-2 fit over the k points of `points` nearest to x, Gaussian-weighted at the k-th distance
 /// (scale). `nn` receives those neighbours. False when they do not determine even a plane.
 bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k, std::vector<Neighbor>& nn,
