@@ -136,7 +136,8 @@ TEST_CASE("methods and configs that cannot run tiled say why", "[pipeline][tiled
   CHECK_THAT(message({"noise.sigma=0.04", "sampling.type=ess"}), Catch::Contains("fps with block > 0"));
   CHECK_THAT(message({"noise.sigma=0.04", "method=bilateral"}), Catch::Contains("no bounded reach"));
   CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2"}), Catch::Contains("descriptor_scale"));
-  CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "pilot.neighbourhood=knn"}), Catch::Contains("knn"));
+  CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "pilot.neighbourhood=knn", "pilot.scales=1"}),
+             Catch::Contains("knn"));
   CHECK_THAT(message({"noise.sigma=0.04", "pilot.type=pcsd"}), Catch::Contains("pcsd pilot"));
   CHECK_THAT(message({"noise.sigma=0.04", "sampling.block=2", "similarity.descriptor_scale=window", "sampling.count=50"}),
              Catch::Contains("coverage mode"));
