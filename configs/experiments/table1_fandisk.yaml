@@ -10,7 +10,7 @@ seeds: [1, 2, 3]
 methods:
   - name: pcsd
     config: ../default.yaml
-    grid: {phase1.shrinkage.lambda: [3.5, 5.5], similarity.mu: [1.0, 2.0], similarity.max_group: [16, 32], patch.radius: [2.5, 3.0]}
+    grid: {phase1.shrinkage.lambda: [3.5, 5.5], similarity.mu: [1.0, 2.0], similarity.max_group: [16, 32], patch.radius: [2.5, 3.0], pilot.scales: [1, 3]}
   - name: mls
     config: ../mls.yaml
     grid: {mls.radius: [3.0, 3.5, 4.0, 4.5, 5.5]}
