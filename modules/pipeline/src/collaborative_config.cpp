@@ -49,7 +49,7 @@ YAML::Node merge(const YAML::Node& shared, const YAML::Node& over, const std::st
 
 /// The pilot's defaults: the robust MLS on a ladder of three radii (LPA-ICI; docs/results.md, "An
 /// adaptive-radius pilot"). A pilot section of the same type is read over them key by key, as a phase's
-/// section is over the shared one; one of another type, or `{type: mls, scales: 1}`, replaces them.
+/// section is over the shared one (`scales: 1` turns the ladder off); one of another type replaces them.
 YAML::Node pilot_section(const YAML::Node& given) {
   YAML::Node defaults(YAML::NodeType::Map);
   defaults["type"] = "mls";
