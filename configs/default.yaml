@@ -22,7 +22,7 @@
 #    errors, so a guide averaged over more points there pays, and creases stop the ladder: fandisk, 3 seeds
 #    at σ = 0.005/0.01/0.02, MSE −13/−10/−2.5%, MedSq −19/−15/−10%; one seed at 1/2% of the size:
 #    mech-holes-shark −17/−17%, blade −14/−27%, elephant −0.1/+2.8%, cow +0.5/−0.3%, bull +2.3/−1.5%.
-#    Off below 0.2σ/spacing, where σ̂ is a coarse model's misfit (43 of 50 models at 0.1% unchanged).
+#    Off where σ < 0.2 spacings, where σ̂ is a coarse model's misfit (43 of 50 models at 0.1% unchanged).
 #  - phase II's Wiener filter takes σ² as the noise power (BM3D) instead of eq. (10)'s (c_orig − c_den)²:
 #    lower final MSE on all ten cells measured (fandisk 0.5/1/2% −3.5/−2/−1%; cow, elephant and
 #    mech-holes-shark at 0.25–2%: −0.6 to −6%).
