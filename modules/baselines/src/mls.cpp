@@ -15,9 +15,9 @@ namespace {
 
 /// The robust fit around x over the neighbours within h (of `near`, which may hold more): a Gaussian-weighted
 /// plane and height field, then (robust > 0, σ known) refitted with Tukey's biweight of the residuals.
-/// `variance` receives the fitted height's variance above x in units of σ² (fitted_height_variance).
+/// `variance`, if given, receives the fitted height's variance above x in units of σ² (fitted_height_variance).
 bool robust_fit(const Points& points, const Vec3& x, const std::vector<Neighbor>& near, double h,
-                const MlsDenoiser::Params& p, double sigma, LocalQuadric& fit, double& variance) {
+                const MlsDenoiser::Params& p, double sigma, LocalQuadric& fit, double* variance) {
   std::vector<Index> idx;
   std::vector<double> w;
   idx.reserve(near.size()), w.reserve(near.size());
@@ -43,7 +43,7 @@ bool robust_fit(const Points& points, const Vec3& x, const std::vector<Neighbor>
       fit_weights = rw;
     }
   }
-  variance = p.scales > 1 ? fitted_height_variance(points, idx, fit_weights.empty() ? w : fit_weights, fit, x) : 0.0;
+  if (variance) *variance = fitted_height_variance(points, idx, fit_weights.empty() ? w : fit_weights, fit, x);
   return true;
 }
 
@@ -64,7 +64,7 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
         double h = p.neighbourhood == "knn" && !nn.empty() ? std::sqrt(nn.back().dist2) : radius;
         LocalQuadric fit;
         double variance = 0.0;
-        if (nn.size() < 3 || !(h > 0.0) || !robust_fit(points, x, nn, h, p, sigma, fit, variance)) {
+        if (nn.size() < 3 || !(h > 0.0) || !robust_fit(points, x, nn, h, p, sigma, fit, scales > 1 ? &variance : nullptr)) {
           kept[i] = 1;
           return;
         }
@@ -87,7 +87,7 @@ Points project_once(const Points& points, const MlsDenoiser::Params& p, double r
               const double hj = radius * std::pow(p.scale_growth, j);
               LocalQuadric wider;
               double var = 0.0;
-              if (!robust_fit(points, x, nn, hj, p, sigma, wider, var) || !meets(wider, var)) break;
+              if (!robust_fit(points, x, nn, hj, p, sigma, wider, &var) || !meets(wider, var)) break;
               fit = wider, h = hj;
             }
           }

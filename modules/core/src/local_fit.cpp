@@ -46,6 +46,17 @@ void LocalQuadric::curvature(double& k1, double& k2, Vec3& d1, Vec3& d2) const {
   d2 = b(0) * frame.axes.col(0) + b(1) * frame.axes.col(1);
 }
 
+namespace {
+/// The height field's design row (1, u, v, u², uv, v²) of q, in the frame's tangent coordinates over `scale`.
+Eigen::Matrix<double, 6, 1> design_row(const Frame& frame, double scale, const Vec3& q) {
+  const Vec3 d = (q - frame.centroid) / scale;
+  const double u = d.dot(frame.axes.col(0)), v = d.dot(frame.axes.col(1));
+  Eigen::Matrix<double, 6, 1> row;
+  row << 1.0, u, v, u * u, u * v, v * v;
+  return row;
+}
+}  // namespace
+
 bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, const std::vector<double>& weights,
                        double scale, int order, LocalQuadric& out) {
   out = LocalQuadric{};
@@ -54,17 +65,14 @@ bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, 
   out.scale = scale;
   if (!out.frame.centroid.allFinite() || !out.frame.axes.allFinite()) return false;
   if (order < 2 || indices.size() < 6) return true;
-  const Vec3 e1 = out.frame.axes.col(0), e2 = out.frame.axes.col(1), n = out.frame.axes.col(2);
+  const Vec3 n = out.frame.axes.col(2);
   Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
   for (std::size_t j = 0; j < indices.size(); ++j) {
     const double w = weights.empty() ? 1.0 : weights[j];
-    const Vec3 d = (points[indices[j]] - out.frame.centroid) / scale;
-    const double u = d.dot(e1), v = d.dot(e2);
-    Eigen::Matrix<double, 6, 1> row;
-    row << 1.0, u, v, u * u, u * v, v * v;
+    const Eigen::Matrix<double, 6, 1> row = design_row(out.frame, scale, points[indices[j]]);
     AtA.noalias() += w * row * row.transpose();
-    Atb.noalias() += w * d.dot(n) * row;
+    Atb.noalias() += w * ((points[indices[j]] - out.frame.centroid) / scale).dot(n) * row;
   }
   // Rank-revealing solve: points on a line (or too clustered) leave the quadric undetermined.
   const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6>> qr(AtA);
@@ -81,24 +89,16 @@ double fitted_height_variance(const Points& points, const std::vector<Index>& in
                               const LocalQuadric& fit, const Vec3& x) {
   // A plane-only fit (weighted PCA) is, for the small slopes of noise, the least-squares plane 1, u, v.
   const int m = fit.quadric ? 6 : 3;
-  const Vec3 e1 = fit.frame.axes.col(0), e2 = fit.frame.axes.col(1);
-  auto row_of = [&](const Vec3& q) {
-    const Vec3 d = (q - fit.frame.centroid) / fit.scale;
-    const double u = d.dot(e1), v = d.dot(e2);
-    Eigen::Matrix<double, 6, 1> row;
-    row << 1.0, u, v, u * u, u * v, v * v;
-    return row;
-  };
   Eigen::Matrix<double, 6, 6> A1 = Eigen::Matrix<double, 6, 6>::Zero(), A2 = Eigen::Matrix<double, 6, 6>::Zero();
   for (std::size_t j = 0; j < indices.size(); ++j) {
     const double w = weights.empty() ? 1.0 : weights[j];
-    const Eigen::Matrix<double, 6, 1> row = row_of(points[indices[j]]);
+    const Eigen::Matrix<double, 6, 1> row = design_row(fit.frame, fit.scale, points[indices[j]]);
     A1.noalias() += w * row * row.transpose();
     A2.noalias() += w * w * row * row.transpose();
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A1.topLeftCorner(m, m));
   if (qr.rank() < m) return std::numeric_limits<double>::quiet_NaN();
-  const Eigen::VectorXd t = qr.solve(Eigen::VectorXd(row_of(x).head(m)));
+  const Eigen::VectorXd t = qr.solve(Eigen::VectorXd(design_row(fit.frame, fit.scale, x).head(m)));
   return t.dot(A2.topLeftCorner(m, m) * t);
 }
 
