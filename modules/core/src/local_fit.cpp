@@ -47,9 +47,11 @@ void LocalQuadric::curvature(double& k1, double& k2, Vec3& d1, Vec3& d2) const {
 }
 
 namespace {
-/// The height field's design row (1, u, v, u², uv, v²) of q, in the frame's tangent coordinates over `scale`.
-Eigen::Matrix<double, 6, 1> design_row(const Frame& frame, double scale, const Vec3& q) {
-  const Vec3 d = (q - frame.centroid) / scale;
+/// q's offset from the frame's centroid over `scale`: its height field coordinates' common part.
+Vec3 scaled_offset(const Frame& frame, double scale, const Vec3& q) { return (q - frame.centroid) / scale; }
+
+/// The height field's design row (1, u, v, u², uv, v²) of a scaled offset d, in the frame's tangent coordinates.
+Eigen::Matrix<double, 6, 1> design_row(const Frame& frame, const Vec3& d) {
   const double u = d.dot(frame.axes.col(0)), v = d.dot(frame.axes.col(1));
   Eigen::Matrix<double, 6, 1> row;
   row << 1.0, u, v, u * u, u * v, v * v;
@@ -70,9 +72,10 @@ bool fit_local_quadric(const Points& points, const std::vector<Index>& indices, 
   Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
   for (std::size_t j = 0; j < indices.size(); ++j) {
     const double w = weights.empty() ? 1.0 : weights[j];
-    const Eigen::Matrix<double, 6, 1> row = design_row(out.frame, scale, points[indices[j]]);
+    const Vec3 d = scaled_offset(out.frame, scale, points[indices[j]]);
+    const Eigen::Matrix<double, 6, 1> row = design_row(out.frame, d);
     AtA.noalias() += w * row * row.transpose();
-    Atb.noalias() += w * ((points[indices[j]] - out.frame.centroid) / scale).dot(n) * row;
+    Atb.noalias() += w * d.dot(n) * row;
   }
   // Rank-revealing solve: points on a line (or too clustered) leave the quadric undetermined.
   const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6>> qr(AtA);
@@ -92,13 +95,13 @@ double fitted_height_variance(const Points& points, const std::vector<Index>& in
   Eigen::Matrix<double, 6, 6> A1 = Eigen::Matrix<double, 6, 6>::Zero(), A2 = Eigen::Matrix<double, 6, 6>::Zero();
   for (std::size_t j = 0; j < indices.size(); ++j) {
     const double w = weights.empty() ? 1.0 : weights[j];
-    const Eigen::Matrix<double, 6, 1> row = design_row(fit.frame, fit.scale, points[indices[j]]);
+    const Eigen::Matrix<double, 6, 1> row = design_row(fit.frame, scaled_offset(fit.frame, fit.scale, points[indices[j]]));
     A1.noalias() += w * row * row.transpose();
     A2.noalias() += w * w * row * row.transpose();
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A1.topLeftCorner(m, m));
   if (qr.rank() < m) return std::numeric_limits<double>::quiet_NaN();
-  const Eigen::VectorXd t = qr.solve(Eigen::VectorXd(design_row(fit.frame, fit.scale, x).head(m)));
+  const Eigen::VectorXd t = qr.solve(Eigen::VectorXd(design_row(fit.frame, scaled_offset(fit.frame, fit.scale, x)).head(m)));
   return t.dot(A2.topLeftCorner(m, m) * t);
 }
 
