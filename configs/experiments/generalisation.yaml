@@ -2,8 +2,8 @@ name: generalisation
 description: >
   The default config on twenty CGAL sample models that no other experiment uses, none of which any default was
   chosen on: CAD and organic, open and closed, coarse (1,165 vertices) to dense (17,495), a thin structure
-  (knot1's tube) among them. Nearly clean (0.1%) to heavy (4%) noise, relative to each model's largest
-  bounding-box side (one noise seed).
+  (knot1's tube) among them. Nearly clean (0.1%) to heavy (4%) noise, with fandisk's three levels (0.5%, 1%,
+  2%) among them, relative to each model's largest bounding-box side (one noise seed).
 models:
   - {mesh: ../../data/meshes/elk.off}
   - {mesh: ../../data/meshes/head.off}
@@ -25,7 +25,7 @@ models:
   - {mesh: ../../data/meshes/turbine.off}
   - {mesh: ../../data/meshes/rotor_small.off}
   - {mesh: ../../data/meshes/anchor_dense.off}
-noise: {kinds: [gaussian], levels: [0.001, 0.005, 0.02, 0.04], units: relative}
+noise: {kinds: [gaussian], levels: [0.001, 0.005, 0.01, 0.02, 0.04], units: relative}
 seeds: [1]
 methods:
   - {name: pcsd, config: ../default.yaml}
