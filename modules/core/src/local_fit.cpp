@@ -145,12 +145,9 @@ bool loo_residual(const Points& p, const std::vector<Index>& idx, const Vec3& x,
   const Frame f = principal_frame(p, idx);
   using Row = Eigen::Matrix<double, 6, 1>;
   auto regressors = [&](const Vec3& y, double& height) {
-    const Vec3 d = (y - f.centroid) / h;
-    const double u = d.dot(f.axes.col(0)), v = d.dot(f.axes.col(1));
+    const Vec3 d = scaled_offset(f, h, y);
     height = d.dot(f.axes.col(2));
-    Row r;
-    r << 1.0, u, v, u * u, u * v, v * v;
-    return r;
+    return design_row(f, d);
   };
   std::vector<Row> rows(idx.size());
   std::vector<double> heights(idx.size()), wt(idx.size(), 1.0), res(idx.size());
