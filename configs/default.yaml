@@ -44,9 +44,15 @@
 #    fandisk −1/−29%, elephant −3/−20%, blade −26/+16% (its sheets merge in the noise at 2%), 1.3–6.5x
 #    faster; elephant at 10⁵/10⁶ points and 1%: −28/−58%, 3.7x/29x faster. Without the floor, mesh vertices
 #    with σ > spacing lost (fandisk 4%: 2.2x the MSE); clouds of ≤ 10⁴ points are left whole.
+#  - an estimated σ is checked against what the MLS pilot removes with it (noise.check: pilot): where the
+#    residual is flatter than a Gaussian (RMS / robust scale < 0.86, a two-mode mixture), the fits span two
+#    sheets closer than the fitting ball (blades, a thin tube's two sides), and σ is lowered until it reads
+#    0.95. It moves 5 of 300 survey cells (50 models at 0.1–4% of their size), all with σ̂ = 1.6–3.1σ:
+#    turbine at 1% 2.76× → 0.60× its input's MSE, knot1 at 4% 1.05× → 0.86×, knot2 at 2% 1.00× → 0.14×.
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
+  check: pilot           # lower an estimate under which the pilot's fits span two sheets (sigma_check.hpp)
 pipeline:
   phases: 2
   thin: 1.0              # a cloud denser than σ runs on a random subset at spacing σ, the rest is projected

@@ -7,7 +7,7 @@ add_executable(pcsd_tests
   baselines/test_mls.cpp
   sampling/test_fps.cpp laplacian/test_laplacian.cpp shrinkage/test_shrinkage.cpp
   aggregation/test_aggregation.cpp
-  pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp
+  pipeline/test_pipeline_config.cpp pipeline/test_pipeline.cpp pipeline/test_noise_estimate.cpp pipeline/test_sigma_check.cpp
   pipeline/test_coefficient_noise.cpp pipeline/test_plugin.cpp pipeline/test_tiled.cpp
   contracts/test_contracts.cpp support_tests/test_support.cpp experiments/test_experiment.cpp)
 target_include_directories(pcsd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

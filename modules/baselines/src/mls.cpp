@@ -6,6 +6,7 @@
 #include "pcsd/core/local_fit.hpp"
 #include "pcsd/core/parallel.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -47,61 +48,61 @@ bool robust_fit(const Points& points, const Vec3& x, const std::vector<Neighbor>
   return true;
 }
 
+/// The MLS projection of x onto the surface fitted around it over `points` (false: no fit, x stays).
+bool project_point(const Points& points, const KdTree& tree, const MlsDenoiser::Params& p, double radius, int scales,
+                   double sigma, const Vec3& x, Vec3& out) {
+  thread_local std::vector<Neighbor> nn;
+  if (p.neighbourhood == "knn") tree.knn(x, static_cast<std::size_t>(p.k), nn);
+  else tree.radius(x, radius * std::pow(p.scale_growth, scales - 1), nn);
+  double h = p.neighbourhood == "knn" && !nn.empty() ? std::sqrt(nn.back().dist2) : radius;
+  LocalQuadric fit;
+  double variance = 0.0;
+  if (nn.size() < 3 || !(h > 0.0) || !robust_fit(points, x, nn, h, p, sigma, fit, scales > 1 ? &variance : nullptr))
+    return false;
+  if (scales > 1) {
+    // LPA-ICI (Katkovnik, Egiazarian, Astola 2002): on the ladder of radii, keep the largest whose
+    // confidence interval for the height above x still meets those of all smaller radii. Where the
+    // surface is flat the intervals keep meeting and the noise averages over more points (a noisy
+    // plane at σ = spacing: the pcsd output follows its pilot there, docs/results.md); at a crease
+    // or fine detail a wider fit's bias moves its height out and the ladder stops.
+    const Vec3 normal = fit.normal_at(x);
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    auto meets = [&](const LocalQuadric& f, double var) {
+      if (!std::isfinite(var)) return false;
+      const double z = (f.project(x) - x).dot(normal), half = p.ici * sigma * std::sqrt(var);
+      lo = std::max(lo, z - half), hi = std::min(hi, z + half);
+      return lo <= hi;
+    };
+    if (meets(fit, variance)) {
+      for (int j = 1; j < scales; ++j) {
+        const double hj = radius * std::pow(p.scale_growth, j);
+        LocalQuadric wider;
+        double var = 0.0;
+        if (!robust_fit(points, x, nn, hj, p, sigma, wider, &var) || !meets(wider, var)) break;
+        fit = wider, h = hj;
+      }
+    }
+  }
+  Vec3 projected = fit.project(x);
+  // A height field that shoots off the neighbourhood is not trusted; its plane is.
+  if (!projected.allFinite() || (projected - x).norm() > h) {
+    fit.quadric = false;
+    projected = fit.project(x);
+  }
+  if (!projected.allFinite()) return false;
+  out = projected;
+  return true;
+}
+
 /// One MLS projection of every point onto the surface fitted around it.
 Points project_once(const Points& points, const MlsDenoiser::Params& p, double radius, int scales, double sigma,
                     int threads, std::size_t& unchanged) {
   const KdTree tree(points);
-  Points out(points.size());
+  Points out(points);
   std::vector<char> kept(points.size(), 0);
   parallel_for(
       points.size(), threads,
-      [&](std::size_t i) {
-        const Vec3& x = points[i];
-        thread_local std::vector<Neighbor> nn;
-        if (p.neighbourhood == "knn") tree.knn(x, static_cast<std::size_t>(p.k), nn);
-        else tree.radius(x, radius * std::pow(p.scale_growth, scales - 1), nn);
-        out[i] = x;
-        double h = p.neighbourhood == "knn" && !nn.empty() ? std::sqrt(nn.back().dist2) : radius;
-        LocalQuadric fit;
-        double variance = 0.0;
-        if (nn.size() < 3 || !(h > 0.0) || !robust_fit(points, x, nn, h, p, sigma, fit, scales > 1 ? &variance : nullptr)) {
-          kept[i] = 1;
-          return;
-        }
-        if (scales > 1) {
-          // LPA-ICI (Katkovnik, Egiazarian, Astola 2002): on the ladder of radii, keep the largest whose
-          // confidence interval for the height above x still meets those of all smaller radii. Where the
-          // surface is flat the intervals keep meeting and the noise averages over more points (a noisy
-          // plane at σ = spacing: the pcsd output follows its pilot there, docs/results.md); at a crease
-          // or fine detail a wider fit's bias moves its height out and the ladder stops.
-          const Vec3 normal = fit.normal_at(x);
-          double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-          auto meets = [&](const LocalQuadric& f, double var) {
-            if (!std::isfinite(var)) return false;
-            const double z = (f.project(x) - x).dot(normal), half = p.ici * sigma * std::sqrt(var);
-            lo = std::max(lo, z - half), hi = std::min(hi, z + half);
-            return lo <= hi;
-          };
-          if (meets(fit, variance)) {
-            for (int j = 1; j < scales; ++j) {
-              const double hj = radius * std::pow(p.scale_growth, j);
-              LocalQuadric wider;
-              double var = 0.0;
-              if (!robust_fit(points, x, nn, hj, p, sigma, wider, &var) || !meets(wider, var)) break;
-              fit = wider, h = hj;
-            }
-          }
-        }
-        Vec3 projected = fit.project(x);
-        // A height field that shoots off the neighbourhood is not trusted; its plane is.
-        if (!projected.allFinite() || (projected - x).norm() > h) {
-          fit.quadric = false;
-          projected = fit.project(x);
-        }
-        if (projected.allFinite()) out[i] = projected;
-        else kept[i] = 1;
-      },
-      64);
+      [&](std::size_t i) { kept[i] = !project_point(points, tree, p, radius, scales, sigma, points[i], out[i]); }, 64);
   for (char k : kept) unchanged += static_cast<std::size_t>(k);
   return out;
 }
@@ -127,6 +128,42 @@ int MlsDenoiser::ladder(double spacing, double sigma) const {
 
 double MlsDenoiser::largest_radius(double spacing, double sigma) const {
   return radius(spacing, sigma) * std::pow(params_.scale_growth, ladder(spacing, sigma) - 1);
+}
+
+std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTree& tree, std::size_t stride,
+                                               double spacing, double sigma, int threads) const {
+  const double r = radius(spacing, sigma);
+  if (!(r > 0.0) || points.empty()) return {};
+  const int scales = ladder(spacing, sigma);
+  Points out(points);
+  std::vector<char> fitted(points.size(), 0);
+  parallel_for(
+      points.size(), threads,
+      [&](std::size_t i) { fitted[i] = project_point(points, tree, params_, r, scales, sigma, points[i], out[i]); }, 64);
+  // The normal is that of the output's own surface, the plane through the kNormal output points nearest
+  // to the projection: steadier than the fit's frame, which tilts with the noise where σ is large against
+  // the spacing, and on the sheet the projection landed on (neighbours taken in the input mix a thin
+  // structure's two sheets).
+  constexpr std::size_t kNormal = 16;
+  const KdTree out_tree(out);
+  const std::size_t samples = (points.size() + stride - 1) / stride;
+  std::vector<double> d(samples, -1.0);
+  parallel_for(
+      samples, threads,
+      [&](std::size_t s) {
+        const std::size_t i = s * stride;
+        if (!fitted[i]) return;
+        thread_local std::vector<Neighbor> nn;
+        out_tree.knn(out[i], kNormal, nn);
+        if (nn.size() < 3) return;
+        std::vector<Index> idx;
+        for (const Neighbor& n : nn) idx.push_back(n.index);
+        const double h = std::abs((points[i] - out[i]).dot(principal_frame(out, idx).axes.col(2)));
+        if (std::isfinite(h)) d[s] = h;
+      },
+      64);
+  d.erase(std::remove(d.begin(), d.end(), -1.0), d.end());
+  return d;
 }
 
 double MlsDenoiser::prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const {

@@ -5,6 +5,7 @@
 #include "pcsd/core/local_fit.hpp"
 #include "pcsd/core/registry.hpp"
 #include "pcsd/pipeline/builtins.hpp"
+#include "pcsd/pipeline/sigma_check.hpp"
 
 #include <fmt/format.h>
 
@@ -84,6 +85,7 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
   ctx.threads = threads;
   ctx.seed = config.seed;
   ctx.summary = summary;
+  run.denoiser = config.make_denoiser();
   if (config.noise.sigma.automatic) {
     if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
@@ -92,12 +94,17 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
     // once and handed on (at 10⁷ points the pass took 168 s on one thread).
     ctx.spacing = median_spacing(run.centred.points, tree, threads);
     ctx.sigma = estimate_noise_sigma(run.centred.points, tree, threads, kNoiseSamples, ctx.spacing);
-    if (summary) summary->set("sigma", fmt::format("{:.6g} (estimated)", ctx.sigma));
+    const double estimated = ctx.sigma;
+    if (config.noise.check == "pilot" && run.denoiser->uses_sigma())
+      ctx.sigma = check_sigma(run.centred.points, tree, ctx.spacing, ctx.sigma, threads, summary);
+    if (summary)
+      summary->set("sigma", ctx.sigma == estimated
+                                ? fmt::format("{:.6g} (estimated)", ctx.sigma)
+                                : fmt::format("{:.6g} (estimated {:.6g}, lowered by noise.check)", ctx.sigma, estimated));
   } else {
     ctx.sigma = config.noise.sigma.value;
     if (summary) summary->set("sigma", fmt::format("{:.6g} (given)", ctx.sigma));
   }
-  run.denoiser = config.make_denoiser();
   return run;
 }
 

@@ -27,6 +27,7 @@ class PclMlsDenoiser : public Denoiser {
   explicit PclMlsDenoiser(const Params& p) : params_(p) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
   bool keeps_points() const override { return false; }
+  bool uses_sigma() const override { return false; }
 
  private:
   Params params_;
@@ -51,6 +52,7 @@ class CgalJetDenoiser : public Denoiser {
   };
   explicit CgalJetDenoiser(const Params& p) : params_(p) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  bool uses_sigma() const override { return false; }
 
  private:
   Params params_;
@@ -77,6 +79,7 @@ class CgalBilateralDenoiser : public Denoiser {
   };
   explicit CgalBilateralDenoiser(const Params& p) : params_(p) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  bool uses_sigma() const override { return false; }
 
  private:
   Params params_;
@@ -99,6 +102,7 @@ class CgalWlopDenoiser : public Denoiser {
   };
   explicit CgalWlopDenoiser(const Params& p) : params_(p) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  bool uses_sigma() const override { return false; }
   bool keeps_points() const override { return false; }
 
  private:

@@ -7,8 +7,11 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace pcsd {
+
+class KdTree;
 
 class MlsDenoiser : public Denoiser {
  public:
@@ -64,6 +67,8 @@ class MlsDenoiser : public Denoiser {
   };
   explicit MlsDenoiser(const Params& params) : params_(params) {}
   Points denoise(const Cloud& noisy, const RunContext& context) const override;
+  /// σ sets the radius (radius_units: auto), the robust cut-off and the ladder's intervals.
+  bool uses_sigma() const override { return params_.radius_units == "auto" || params_.robust > 0.0 || params_.scales > 1; }
   /// iterations × the largest radius: each projection reads the points within it.
   double prepare_tiles(const Cloud& cloud, RunContext& context, std::string& why) const override;
   /// The (smallest) fit radius in model units for a cloud of this spacing (σ: context.sigma, 0 if unknown).
@@ -72,6 +77,11 @@ class MlsDenoiser : public Denoiser {
   int ladder(double spacing, double sigma) const;
   /// The largest radius a projection may use: radius × scale_growth^(ladder − 1).
   double largest_radius(double spacing, double sigma) const;
+  /// For every `stride`-th point x of `points` (`tree` built on them), |x − its projection| along the normal
+  /// of the projected cloud there, all points projected once at σ as denoise() does; points without a fit
+  /// are left out. The σ check's residuals (sigma_check.hpp).
+  std::vector<double> displacements(const Points& points, const KdTree& tree, std::size_t stride, double spacing,
+                                    double sigma, int threads) const;
 
  private:
   Params params_;

@@ -38,6 +38,9 @@ class Denoiser {
   virtual Points denoise(const Cloud& noisy, const RunContext& context) const = 0;
   /// False for methods that drop or resample points (their output cannot serve as a pilot).
   virtual bool keeps_points() const { return true; }
+  /// False for methods that never read context.sigma: an estimated σ is then not checked against the pilot
+  /// (noise.check), whose projections would only add to their time.
+  virtual bool uses_sigma() const { return true; }
   /// Tiled runs: measures on the whole cloud what denoise() would measure on its input (spacings; σ is
   /// already in `context`) and stores it in `context`, so that every tile runs with the same figures. Returns
   /// the reach: how far from a point the input can change that point's output, the halo a tile needs for

@@ -2,7 +2,7 @@
 /// The root configuration of a run. YAML:
 ///   method:   the registered denoiser to run (default `pcsd`, the collaborative method)
 ///   seed:     seed of every random choice
-///   noise:    {sigma: number | auto}
+///   noise:    {sigma: number | auto, check: pilot | none}
 ///   pipeline, pilot, sampling, patch, similarity, laplacian, aggregation, phase1, phase2:
 ///             the collaborative method's sections (see collaborative.hpp)
 ///   <name>:   parameters of the baseline registered as <name> (e.g. `mls:`)
@@ -20,9 +20,15 @@ namespace pcsd {
 
 struct NoiseSettings {
   config::AutoNumber sigma;  ///< absolute noise std, or automatic
+  std::string check = "pilot";
   template <class V>
   void visit(V& v) {
-    v("sigma", sigma, "noise std in model units, or `auto` (estimated from the data)", config::positive());
+    using namespace config;
+    v("sigma", sigma, "noise std in model units, or `auto` (estimated from the data)", positive());
+    v("check", check,
+      "with sigma: auto. `pilot`: where the MLS pilot's residuals at the estimate are flatter than a Gaussian "
+      "(its fits span two sheets), lower the estimate until they are not (sigma_check.hpp); `none`: keep it",
+      one_of({"pilot", "none"}));
   }
 };
 
