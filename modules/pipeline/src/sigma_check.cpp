@@ -21,11 +21,10 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
   p.scales = 3;
   const MlsDenoiser mls(p);
   // Every point is projected at each σ tried, so a large cloud is checked on a random subset of as many
-  // points as the estimator samples (at the subset's own spacing): on the whole cloud the check took 4.3 s
-  // of a 33 s pcsd run at 10⁵ points on a 50 000-point subset, and one projection of 10⁶ points takes
-  // longer than a pcsd run, which thins such a cloud itself (pipeline.thin). A thinned pilot's radius is
-  // larger, so the subset reads two close sheets sooner than the whole cloud would, as the thinned
-  // pipeline does.
+  // points as the estimator samples, at the subset's own spacing: on a 50 000-point subset the check took
+  // 4.3 s of a 33 s pcsd run at 10⁵ points, and one projection of 10⁶ points takes longer than a whole pcsd
+  // run on them (which thins such a cloud itself, pipeline.thin). A thinned pilot's radius is larger, so
+  // the subset reads two close sheets sooner than the whole cloud would, as the thinned pipeline does.
   constexpr std::size_t kCheckPoints = kNoiseSamples;
   Points subset;
   std::unique_ptr<KdTree> subset_tree;
@@ -58,8 +57,8 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
     return robust > 0.0 ? rms / robust : 1.0;
   };
   // Below kTrigger the fit spans two sheets. With the true σ given, no cell of the survey (50 CGAL models at
-  // 0.1–4% of their size) reads below 0.869; at σ̂ five read 0.78–0.856, all with σ̂ = 1.6–3.1σ and
-  // four of them at or above their input's MSE.
+  // 0.1–4% of their size) reads below 0.869; at σ̂ five read 0.78–0.856, all with σ̂ = 1.6–3.1σ: three
+  // come back above their input's MSE, the other two at 0.78× and 0.89× (docs/results.md).
   constexpr double kTrigger = 0.86;
   // Lowered, σ stops where the residual is as Gaussian as a sound cell's (a mixture ±0.75 sd apart).
   constexpr double kTarget = 0.95;
