@@ -94,16 +94,15 @@ bool project_point(const Points& points, const KdTree& tree, const MlsDenoiser::
   return true;
 }
 
-/// One MLS projection of every point onto the surface fitted around it.
-Points project_once(const Points& points, const MlsDenoiser::Params& p, double radius, int scales, double sigma,
-                    int threads, std::size_t& unchanged) {
-  const KdTree tree(points);
+/// One MLS projection of every point onto the surface fitted around it (`tree` built on `points`);
+/// `fitted[i]` says whether point i had a fit (if not, it stays).
+Points project_all(const Points& points, const KdTree& tree, const MlsDenoiser::Params& p, double radius, int scales,
+                   double sigma, int threads, std::vector<char>& fitted) {
   Points out(points);
-  std::vector<char> kept(points.size(), 0);
+  fitted.assign(points.size(), 0);
   parallel_for(
       points.size(), threads,
-      [&](std::size_t i) { kept[i] = !project_point(points, tree, p, radius, scales, sigma, points[i], out[i]); }, 64);
-  for (char k : kept) unchanged += static_cast<std::size_t>(k);
+      [&](std::size_t i) { fitted[i] = project_point(points, tree, p, radius, scales, sigma, points[i], out[i]); }, 64);
   return out;
 }
 
@@ -134,12 +133,8 @@ std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTre
                                                double spacing, double sigma, int threads) const {
   const double r = radius(spacing, sigma);
   if (!(r > 0.0) || points.empty()) return {};
-  const int scales = ladder(spacing, sigma);
-  Points out(points);
-  std::vector<char> fitted(points.size(), 0);
-  parallel_for(
-      points.size(), threads,
-      [&](std::size_t i) { fitted[i] = project_point(points, tree, params_, r, scales, sigma, points[i], out[i]); }, 64);
+  std::vector<char> fitted;
+  const Points out = project_all(points, tree, params_, r, ladder(spacing, sigma), sigma, threads, fitted);
   // The normal is that of the output's own surface, the plane through the kNormal output points nearest
   // to the projection: steadier than the fit's frame, which tilts with the noise where σ is large against
   // the spacing, and on the sheet the projection landed on (neighbours taken in the input mix a thin
@@ -195,9 +190,11 @@ Points MlsDenoiser::denoise(const Cloud& noisy, const RunContext& context) const
   {
     StageTimer timer(context.summary, "mls");
     for (int it = 0; it < params_.iterations; ++it) {
-      unchanged = 0;
-      current = project_once(current, params_, radius, ladder(spacing, context.sigma), context.sigma, context.threads,
-                             unchanged);
+      const KdTree tree(current);
+      std::vector<char> fitted;
+      current = project_all(current, tree, params_, radius, ladder(spacing, context.sigma), context.sigma,
+                            context.threads, fitted);
+      unchanged = static_cast<std::size_t>(std::count(fitted.begin(), fitted.end(), 0));
     }
   }
   if (context.summary) {
