@@ -6,8 +6,8 @@
 # tests/cli/test_cli.sh (success paths, which the plain build covers) is left out, and the bad-input
 # matrix gives the collaborative method smaller groups on its valid clouds, the noise-estimate data test
 # takes one noise seed instead of three, the truncated-noise estimate test one cloud of its three, and the
-# sparse-region and tiled tests smaller clouds (PCSD_TEST_QUICK); every Catch2 case and every bad input
-# still runs.
+# sparse-region and tiled tests smaller clouds, and the σ check's tests skip their repeats on one thread
+# and at the true σ of the subset case (PCSD_TEST_QUICK); every Catch2 case and every bad input still runs.
 #   scripts/sanitize.sh [ctest arguments, e.g. -E pattern]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <variant>
 
@@ -54,8 +55,10 @@ TEST_CASE("the σ check lowers an estimate that spans two sheets 4σ apart, and 
   CHECK(std::get<double>(*summary.find("sigma_check.lowered_from")) == estimate);
   // With the true σ the fits stay on their sheets: nothing to lower.
   CHECK(check_sigma(sheets.points, sheets.tree, sheets.spacing, kSigma, 2, nullptr) == kSigma);
-  // The same on 1 thread: the check is as deterministic as the estimate.
-  CHECK(check_sigma(sheets.points, sheets.tree, sheets.spacing, estimate, 1, nullptr) == checked);
+  // The same on 1 thread: the check is as deterministic as the estimate. Not under the sanitizers
+  // (PCSD_TEST_QUICK), where this repeat took 122 s of the case's 199 s: the same code on one thread.
+  if (!std::getenv("PCSD_TEST_QUICK"))
+    CHECK(check_sigma(sheets.points, sheets.tree, sheets.spacing, estimate, 1, nullptr) == checked);
 }
 
 TEST_CASE("a cloud of more than 20 000 points is checked on a subset, with the same verdict", "[sigma_check]") {
@@ -66,7 +69,8 @@ TEST_CASE("a cloud of more than 20 000 points is checked on a subset, with the s
   REQUIRE(estimate > 2.0 * kSigma);
   CHECK(checked > 0.8 * kSigma);
   CHECK(checked < 1.6 * kSigma);
-  CHECK(check_sigma(sheets.points, sheets.tree, sheets.spacing, kSigma, 2, nullptr) == kSigma);
+  if (!std::getenv("PCSD_TEST_QUICK"))  // the sanitizer run keeps the true σ in the case above
+    CHECK(check_sigma(sheets.points, sheets.tree, sheets.spacing, kSigma, 2, nullptr) == kSigma);
 }
 
 TEST_CASE("the σ check keeps the estimate on one surface: a sphere, a cube and a plane at 0.1–2% noise", "[sigma_check]") {

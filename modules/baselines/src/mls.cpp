@@ -129,8 +129,8 @@ double MlsDenoiser::largest_radius(double spacing, double sigma) const {
   return radius(spacing, sigma) * std::pow(params_.scale_growth, ladder(spacing, sigma) - 1);
 }
 
-std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTree& tree, std::size_t stride,
-                                               double spacing, double sigma, int threads) const {
+std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTree& tree, double spacing,
+                                               double sigma, int threads) const {
   const double r = radius(spacing, sigma);
   if (!(r > 0.0) || points.empty()) return {};
   std::vector<char> fitted;
@@ -141,12 +141,10 @@ std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTre
   // structure's two sheets).
   constexpr std::size_t kNormal = 16;
   const KdTree out_tree(out);
-  const std::size_t samples = (points.size() + stride - 1) / stride;
-  std::vector<double> d(samples, -1.0);
+  std::vector<double> d(points.size(), -1.0);
   parallel_for(
-      samples, threads,
-      [&](std::size_t s) {
-        const std::size_t i = s * stride;
+      points.size(), threads,
+      [&](std::size_t i) {
         if (!fitted[i]) return;
         thread_local std::vector<Neighbor> nn;
         out_tree.knn(out[i], kNormal, nn);
@@ -154,7 +152,7 @@ std::vector<double> MlsDenoiser::displacements(const Points& points, const KdTre
         std::vector<Index> idx;
         for (const Neighbor& n : nn) idx.push_back(n.index);
         const double h = std::abs((points[i] - out[i]).dot(principal_frame(out, idx).axes.col(2)));
-        if (std::isfinite(h)) d[s] = h;
+        if (std::isfinite(h)) d[i] = h;
       },
       64);
   d.erase(std::remove(d.begin(), d.end(), -1.0), d.end());

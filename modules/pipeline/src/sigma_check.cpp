@@ -39,7 +39,6 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
   }
   const Points& cloud = subset_tree ? subset : points;
   const KdTree& cloud_tree = subset_tree ? *subset_tree : tree;
-  const std::size_t stride = std::max<std::size_t>(1, (cloud.size() + kNoiseSamples - 1) / kNoiseSamples);
   // The shape of what the pilot removes: its RMS over its robust scale (1.4826 × the median). Where the fit
   // follows one surface, the residual is the noise's normal part, Gaussian (1), with heavier tails where a
   // crease or a coarse model's misfit adds to it (above 1: the 300-cell survey's median is 1.10 with the true
@@ -48,7 +47,7 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
   // a surface between them, and the residual is a two-mode mixture, flatter than a Gaussian: ±1.2 of its
   // modes' sd apart the ratio is 0.86, ±0.75 apart 0.95.
   auto shape = [&](double s) {
-    std::vector<double> d = mls.displacements(cloud, cloud_tree, stride, spacing, s, threads);
+    std::vector<double> d = mls.displacements(cloud, cloud_tree, spacing, s, threads);
     if (d.size() < 16) return 1.0;
     double ss = 0.0;
     for (double v : d) ss += v * v;

@@ -77,11 +77,11 @@ class MlsDenoiser : public Denoiser {
   int ladder(double spacing, double sigma) const;
   /// The largest radius a projection may use: radius × scale_growth^(ladder − 1).
   double largest_radius(double spacing, double sigma) const;
-  /// For every `stride`-th point x of `points` (`tree` built on them), |x − its projection| along the normal
-  /// of the projected cloud there, all points projected once at σ as denoise() does; points without a fit
-  /// are left out. The σ check's residuals (sigma_check.hpp).
-  std::vector<double> displacements(const Points& points, const KdTree& tree, std::size_t stride, double spacing,
-                                    double sigma, int threads) const;
+  /// For every point x of `points` (`tree` built on them), |x − its projection| along the normal of the
+  /// projected cloud there, all points projected once at σ as denoise() does; points without a fit are
+  /// left out. The σ check's residuals (sigma_check.hpp).
+  std::vector<double> displacements(const Points& points, const KdTree& tree, double spacing, double sigma,
+                                    int threads) const;
 
  private:
   Params params_;
