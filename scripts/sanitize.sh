@@ -3,11 +3,12 @@
 # holds the libFuzzer targets of scripts/fuzz.sh). The optional PCL/CGAL baselines are not built there:
 # their libraries are not instrumented. Any sanitizer report fails the test that triggered it.
 # Reduced for time (instrumented code runs 10-30x slower: clang inlines little of Eigen under ASan):
-# tests/cli/test_cli.sh (success paths, which the plain build covers) is left out, and the bad-input
-# matrix gives the collaborative method smaller groups on its valid clouds, the noise-estimate data test
-# takes one noise seed instead of three, the truncated-noise estimate test one cloud of its three, and the
-# sparse-region and tiled tests smaller clouds, and the σ check's tests skip their repeats on one thread
-# and at the true σ of the subset case (PCSD_TEST_QUICK); every Catch2 case and every bad input still runs.
+# tests/cli/test_cli.sh (success paths, which the plain build covers) is left out; with PCSD_TEST_QUICK
+# the bad-input matrix gives the collaborative method smaller groups on its valid clouds, the
+# noise-estimate data test takes one noise seed instead of three, the truncated-noise estimate test one
+# cloud of its three, the sparse-region, tiled and σ-check-switch tests smaller clouds, and the σ check's
+# tests skip their repeats on one thread and, in the subset case, at the true σ. Every Catch2 case and
+# every bad input still runs.
 #   scripts/sanitize.sh [ctest arguments, e.g. -E pattern]
 set -euo pipefail
 cd "$(dirname "$0")/.."

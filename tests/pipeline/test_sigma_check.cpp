@@ -92,7 +92,8 @@ TEST_CASE("the σ check keeps the estimate on one surface: a sphere, a cube and 
 TEST_CASE("noise.check is a config switch: `pilot` by default, `none` keeps the estimate, others are refused", "[sigma_check][config]") {
   CHECK(RunConfig::load("").noise.check == "pilot");
   CHECK_THROWS_WITH(RunConfig::load("", {"noise.check=always"}), Contains("noise.check") && Contains("pilot"));
-  const TwoSheets sheets(4.0);
+  // Half the sheets under the sanitizers (PCSD_TEST_QUICK): the same verdicts at the same density.
+  const TwoSheets sheets(4.0, std::getenv("PCSD_TEST_QUICK") ? 3000 : 6000);
   for (const char* check : {"pilot", "none"}) {
     const RunConfig config = RunConfig::load("", {"method=mls", std::string("noise.check=") + check});
     RunSummary summary;
