@@ -64,7 +64,12 @@ TEST_CASE("the σ check lowers an estimate that spans two sheets 4σ apart, and 
 TEST_CASE("a cloud of more than 20 000 points is checked on a subset, with the same verdict", "[sigma_check]") {
   const TwoSheets sheets(4.0, 15000);
   const double estimate = estimate_noise_sigma(sheets.points, sheets.tree, 2, kNoiseSamples, sheets.spacing);
-  const double checked = check_sigma(sheets.points, sheets.tree, sheets.spacing, estimate, 2, nullptr);
+  RunSummary summary;
+  const double checked = check_sigma(sheets.points, sheets.tree, sheets.spacing, estimate, 2, &summary);
+  // The shape is read at every point of the subset (about 20 000 of the 30 000), each of which has a fit.
+  const long long read = std::get<long long>(*summary.find("sigma_check.points"));
+  CHECK(read > 19500);
+  CHECK(read < 20500);
   INFO("estimate " << estimate / kSigma << "σ, checked " << checked / kSigma << "σ");
   REQUIRE(estimate > 2.0 * kSigma);
   CHECK(checked > 0.8 * kSigma);
@@ -85,6 +90,7 @@ TEST_CASE("the σ check keeps the estimate on one surface: a sphere, a cube and 
       INFO("shape " << shape << " sigma " << sigma);
       CHECK(check_sigma(noisy, tree, spacing, estimate, 2, &summary) == estimate);
       CHECK(std::get<double>(*summary.find("sigma_check.shape")) > 0.9);
+      CHECK(std::get<long long>(*summary.find("sigma_check.points")) > 7900);  // every point, less any without a fit
       CHECK(summary.find("sigma_check.lowered_from") == nullptr);
     }
 }

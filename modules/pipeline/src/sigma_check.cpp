@@ -46,8 +46,10 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
   // closer than the fitting ball), each sheet's points are moved by about half the gap, to either side of
   // a surface between them, and the residual is a two-mode mixture, flatter than a Gaussian: ±1.2 of its
   // modes' sd apart the ratio is 0.86, ±0.75 apart 0.95.
+  std::size_t read = 0;  // residuals the last reading took, reported for the estimate's
   auto shape = [&](double s) {
     std::vector<double> d = mls.displacements(cloud, cloud_tree, spacing, s, threads);
+    read = d.size();
     if (d.size() < 16) return 1.0;
     double ss = 0.0;
     for (double v : d) ss += v * v;
@@ -64,7 +66,10 @@ double check_sigma(const Points& points, const KdTree& tree, double spacing, dou
   constexpr double kStep = 0.8;
   constexpr int kSteps = 6;  // down to 0.26 σ̂
   const double at_estimate = shape(sigma);
-  if (summary) summary->set("sigma_check.shape", at_estimate);
+  if (summary) {
+    summary->set("sigma_check.shape", at_estimate);
+    summary->set("sigma_check.points", static_cast<long long>(read));
+  }
   if (at_estimate >= kTrigger) return sigma;
   double prev_s = sigma, prev_q = at_estimate, s = sigma, q = at_estimate;
   for (int k = 1; k <= kSteps; ++k) {
