@@ -53,7 +53,10 @@ void shift_invert(const Eigen::SparseMatrix<double>& M, Eigen::Index k, Spectral
   const Eigen::Index ncv = std::min<Eigen::Index>(M.rows(), std::max<Eigen::Index>(2 * k + 1, 20));
   Spectra::SymEigsShiftSolver<CholeskyShiftSolve<Solver>> eigs(opinv, k, ncv, -1e-6 * scale);
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  // At most 300 restarts: patches converge in 1-4, and in at most 99 on the survey's most unevenly
+  // sampled models (camel, man, mannequin-devil at 1-4%). A patch that fails instead (its graph in
+  // hundreds of components, eigenvalue 0 repeated beyond K) ran 1000 restarts, 4-10 s each on camel at 4%.
+  eigs.compute(Spectra::SortRule::LargestMagn, 300, 1e-10, Spectra::SortRule::SmallestAlge);
   if (eigs.info() != Spectra::CompInfo::Successful) throw Error("Spectra did not converge on a collaborative patch");
   basis.eigenvalues = eigs.eigenvalues();
   basis.vectors = eigs.eigenvectors();
