@@ -131,6 +131,36 @@ TEST_CASE("patches in a sparse region are grown, not skipped, and its points com
   CHECK(cap_mse(g) * 2.0 < cap_mse(noisy));
 }
 
+TEST_CASE("patch.max_points caps the patches of a dense region, and its points still come out better", "[pipeline]") {
+  // A sphere with a cap at about nine times the density: a ball of r0 (× the median spacing) around a cap
+  // point holds about nine times the points it holds elsewhere, and a group of 16 such patches ~2900.
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  const bool quick = std::getenv("PCSD_TEST_QUICK") != nullptr;  // the uncapped run's large groups under ASan
+  Points clean = test::sphere(quick ? 1000 : 2000, 1.0, 11);
+  for (const Vec3& p : test::sphere(quick ? 8000 : 16000, 1.0, 12))
+    if (p.z() > 0.9) clean.push_back(p);
+  const Points noisy = test::noisy(clean, 0.01, 13);
+  auto cap_mse = [&](const Points& out) {
+    Points cap;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (clean[i].z() > 0.92) cap.push_back(out[i]);
+    return mse(cap, dist);
+  };
+  RunSummary whole, capped;
+  const Points w = denoise(small_config({"noise.sigma=0.01"}), Cloud{noisy, {}}, 2, &whole);
+  const Points c = denoise(small_config({"noise.sigma=0.01", "patch.max_points=32"}), Cloud{noisy, {}}, 2, &capped);
+  const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
+  INFO("largest group: whole " << count(whole, "phase1.largest_group_points") << ", capped "
+                               << count(capped, "phase1.largest_group_points"));
+  INFO("cap MSE: noisy " << cap_mse(noisy) << ", whole " << cap_mse(w) << ", capped " << cap_mse(c));
+  CHECK(count(whole, "phase1.largest_group_points") > 16 * 32);
+  for (const char* key : {"phase1.largest_group_points", "phase2.largest_group_points"})
+    CHECK(count(capped, key) <= 16 * 32);
+  CHECK(count(capped, "phase2.points_without_estimate") == 0);
+  CHECK(cap_mse(c) * 2.0 < cap_mse(noisy));
+  CHECK(mse(c, dist) * 3.0 < mse(noisy, dist));
+}
+
 TEST_CASE("a cloud denser than σ runs on a random subset at spacing σ, and the other points are projected onto it",
           "[pipeline]") {
   // 10⁴ points on the unit sphere, ≈ 0.05 apart with the noise; at σ = 0.1, r0 (2.5 spacings) would be 1.2σ.

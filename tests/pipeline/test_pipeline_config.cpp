@@ -81,6 +81,9 @@ TEST_CASE("pipeline config errors name the key path", "[pipeline][config]") {
   CHECK_THROWS_WITH(from("", {"pipeline.phase2_passes=0"}), Contains("pipeline.phase2_passes") && Contains("in [1, 8]"));
   CHECK_THROWS_WITH(from("", {"pilot.neighbourhood=knn"}), Contains("pilot.scales") && Contains("neighbourhood: radius"));
   CHECK_NOTHROW(from("", {"pilot.neighbourhood=knn", "pilot.scales=1"}));
+  CHECK_THROWS_WITH(from("", {"patch.max_points=8"}), Contains("patch.max_points (--set)") && Contains("below min_points (16)"));
+  CHECK_THROWS_WITH(from("", {"phase2.patch.max_points=8"}), Contains("phase2.patch.max_points"));
+  CHECK_NOTHROW(from("", {"patch.max_points=16"}));
   CHECK_THROWS_WITH(from("", {"method=nope"}), Contains("method") && Contains("registered: ") && Contains(" mls,") && Contains("pcsd)"));
   // A baseline's section is validated even when another method is selected.
   CHECK_THROWS_WITH(from("mls: {radius: -1}"), Contains("mls.radius"));

@@ -59,6 +59,7 @@ struct Estimate {
 struct GroupResult {
   std::vector<Estimate> estimates;
   std::size_t members = 0;         ///< including the reference
+  std::size_t points = 0;          ///< in the collaborative patch: the member patches' sizes summed
   double member_distance_sum = 0;  ///< over accepted members other than the reference
   bool skipped = false;            ///< too few points in the reference patch
   bool failed = false;             ///< the numerics failed; the group is dropped
@@ -147,6 +148,7 @@ Points Phase::run() {
   WeightedMean mean(n);
   std::vector<Index> seeds;
   std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0, dropped = 0;
+  std::size_t largest = 0;
   double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0, support = 0;
   for (;;) {
     const auto t0 = Clock::now();
@@ -173,6 +175,7 @@ Points Phase::run() {
         seeds.push_back(batch[begin + b]);
         t_matching += g.t_matching, t_spectral += g.t_spectral;
         if (g.skipped) ++skipped;
+        largest = std::max(largest, g.points);
         if (g.failed) ++failed;
         if (g.skipped || g.failed) continue;
         ++groups;
@@ -196,6 +199,7 @@ Points Phase::run() {
     summary->set(key("mean_group_size"), groups ? static_cast<double>(members) / groups : 0.0);
     summary->set(key("mean_member_distance"), extra_members ? member_distance / extra_members : 0.0);
     summary->set(key("mean_support_fraction"), groups ? support / groups : 0.0);
+    summary->set(key("largest_group_points"), static_cast<long long>(largest));
     summary->set(key("boundary_groups"), static_cast<long long>(boundary));
     summary->set(key("skipped_groups"), static_cast<long long>(skipped));
     summary->set(key("failed_groups"), static_cast<long long>(failed));
@@ -238,12 +242,16 @@ GroupResult Phase::process(Index seed) const {
   std::vector<Neighbor> nn;
   const std::size_t min_points = static_cast<std::size_t>(st_.patch.min_points);
   const bool grow = st_.patch.sparse == "grow";
+  const std::size_t max_points = static_cast<std::size_t>(st_.patch.max_points);
   auto patch = [&](Index centre) {
     tree_.radius(guide[centre], r0_, nn);
     // Where the cloud is sparser than its median spacing (coarse or unevenly meshed models), a ball of r0
     // holds too few points to estimate from; skipped, its points kept the pilot's position (camel at 0.5%
     // noise: 16% of the points). Grown to the nearest points instead, r0 adapts to the local spacing.
     if (grow && nn.size() < min_points) tree_.knn(guide[centre], min_points, nn);
+    // A dense region of an unevenly sampled cloud (or one the pilot has drawn together) can hold tens
+    // of times the median count within r0, and its group ten thousand points (camel, mannequin-devil).
+    if (max_points && nn.size() > max_points) tree_.knn(guide[centre], max_points, nn);
     std::vector<Index> idx(nn.size());
     for (std::size_t i = 0; i < nn.size(); ++i) idx[i] = nn[i].index;
     return idx;
@@ -298,6 +306,7 @@ GroupResult Phase::process(Index seed) const {
   // remembering its source point and member.
   std::size_t N = 0;
   for (const Member& m : group) N += m.points.size();
+  result.points = N;
   Eigen::Matrix3Xd G(3, static_cast<Eigen::Index>(N)), F(3, G.cols()), O(3, data_.oracle ? G.cols() : 0);
   std::vector<Index> source(N);
   std::vector<std::size_t> member(N);
@@ -392,12 +401,14 @@ GroupResult Phase::process(Index seed) const {
       }
     } catch (const Error&) {
       result.failed = true;
+      result.t_spectral = seconds_since(t1);  // a solve that fails can be the slowest (Spectra's 1000 restarts)
       return result;
     }
   }
   // A group whose numerics failed is dropped (and counted) rather than emitted.
   if (!estimate.allFinite()) {
     result.failed = true;
+    result.t_spectral = seconds_since(t1);
     return result;
   }
   // No point's estimate should move by more than the patch size plus the noise. Those that do are dropped

@@ -97,6 +97,13 @@ CollaborativeParams CollaborativeParams::parse(const config::Section& section, c
       p.overridden_[static_cast<std::size_t>(k)].insert(key);
     });
     read_field(over, "shrinkage", over.child("shrinkage").node, phase.shrinkage);
+    const PatchSettings& patch = phase.patch;
+    if (patch.max_points > 0 && patch.max_points < patch.min_points) {
+      const bool own = p.overridden_[static_cast<std::size_t>(k)].count("patch") > 0;
+      (own ? over : section).child("patch").fail(
+          "max_points", std::to_string(patch.max_points) + " is below min_points (" +
+                            std::to_string(patch.min_points) + "); 0 for no cap");
+    }
   }
   return p;
 }

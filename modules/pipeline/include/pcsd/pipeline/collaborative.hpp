@@ -54,6 +54,7 @@ struct PatchSettings {
   std::string radius_units = "spacing";
   int min_points = 16;
   std::string sparse = "grow";
+  int max_points = 0;
   template <class V>
   void visit(V& v) {
     using namespace config;
@@ -65,6 +66,10 @@ struct PatchSettings {
       "a patch with fewer than min_points points within r0: `grow` it to the min_points nearest points (r0 "
       "adapts to sparse regions); `skip` it (a fixed r0, the paper), leaving its points to other patches",
       one_of({"grow", "skip"}));
+    v("max_points", max_points,
+      "a patch with more than this many points within r0 is its max_points nearest (r0 adapts to dense "
+      "regions of an unevenly sampled cloud, whose groups otherwise reach 10⁴ points); 0: no cap (the paper)",
+      at_least(0));
   }
 };
 
