@@ -19,6 +19,15 @@ double mse(const Points& p, Dist dist) {
   for (const auto& x : p) s += dist(x) * dist(x);
   return s / static_cast<double>(p.size());
 }
+/// The MSE of `out` over the points whose clean position lies above height z.
+template <class Dist>
+double mse_above(const Points& out, const Points& clean, double z, Dist dist) {
+  Points cap;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (clean[i].z() > z) cap.push_back(out[i]);
+  return mse(cap, dist);
+}
+const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
 }  // namespace
 
 TEST_CASE("end to end: the collaborative method cuts the error on a noisy sphere at least 3x", "[pipeline]") {
@@ -97,7 +106,6 @@ TEST_CASE("boundary seeds are found on an open square and hardly ever on a close
   RunSummary open, closed;
   denoise(small_config({"noise.sigma=0.01", "pipeline.phases=1"}), Cloud{test::noisy(test::plane(2000, 1.0, 21), 0.01, 22), {}}, 2, &open);
   denoise(small_config({"noise.sigma=0.02", "pipeline.phases=1"}), Cloud{test::noisy(test::sphere(2000, 1.0, 23), 0.02, 24), {}}, 2, &closed);
-  const auto count = [](const RunSummary& s, const char* k) { return std::get<long long>(*s.find(k)); };
   // On the square, the seeds within about r0/3 of the rim: a few per cent of them.
   CHECK(count(open, "phase1.boundary_groups") > 0.05 * count(open, "phase1.groups"));
   CHECK(count(closed, "phase1.boundary_groups") < 0.02 * count(closed, "phase1.groups"));
@@ -113,16 +121,10 @@ TEST_CASE("patches in a sparse region are grown, not skipped, and its points com
   for (const Vec3& p : test::sphere(std::getenv("PCSD_TEST_QUICK") ? 2000 : 4000, 1.0, 7))
     if (p.z() < 0.5 || k++ % 4 == 0) clean.push_back(p);
   const Points noisy = test::noisy(clean, 0.01, 8);
-  auto cap_mse = [&](const Points& out) {
-    Points cap;
-    for (std::size_t i = 0; i < out.size(); ++i)
-      if (clean[i].z() > 0.55) cap.push_back(out[i]);
-    return mse(cap, dist);
-  };
+  auto cap_mse = [&](const Points& out) { return mse_above(out, clean, 0.55, dist); };
   RunSummary grown, skipped;
   const Points g = denoise(small_config({"noise.sigma=0.01", "patch.sparse=grow"}), Cloud{noisy, {}}, 2, &grown);
   const Points s = denoise(small_config({"noise.sigma=0.01", "patch.sparse=skip"}), Cloud{noisy, {}}, 2, &skipped);
-  const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
   INFO("cap MSE: noisy " << cap_mse(noisy) << ", grown " << cap_mse(g) << ", skipped " << cap_mse(s));
   CHECK(count(grown, "phase1.skipped_groups") == 0);
   CHECK(count(grown, "phase2.points_without_estimate") == 0);
@@ -140,16 +142,10 @@ TEST_CASE("patch.max_points caps the patches of a dense region, and its points s
   for (const Vec3& p : test::sphere(quick ? 8000 : 16000, 1.0, 12))
     if (p.z() > 0.9) clean.push_back(p);
   const Points noisy = test::noisy(clean, 0.01, 13);
-  auto cap_mse = [&](const Points& out) {
-    Points cap;
-    for (std::size_t i = 0; i < out.size(); ++i)
-      if (clean[i].z() > 0.92) cap.push_back(out[i]);
-    return mse(cap, dist);
-  };
+  auto cap_mse = [&](const Points& out) { return mse_above(out, clean, 0.92, dist); };
   RunSummary whole, capped;
   const Points w = denoise(small_config({"noise.sigma=0.01"}), Cloud{noisy, {}}, 2, &whole);
   const Points c = denoise(small_config({"noise.sigma=0.01", "patch.max_points=32"}), Cloud{noisy, {}}, 2, &capped);
-  const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
   INFO("largest group: whole " << count(whole, "phase1.largest_group_points") << ", capped "
                                << count(capped, "phase1.largest_group_points"));
   INFO("cap MSE: noisy " << cap_mse(noisy) << ", whole " << cap_mse(w) << ", capped " << cap_mse(c));
