@@ -135,7 +135,7 @@ TEST_CASE("patches in a sparse region are grown, not skipped, and its points com
 
 TEST_CASE("patch.max_points caps the patches of a dense region, and its points still come out better", "[pipeline]") {
   // A sphere with a cap at about nine times the density: a ball of r0 (× the median spacing) around a cap
-  // point holds about nine times the points it holds elsewhere, and a group of 16 such patches ~2900.
+  // point holds about nine times the points it holds elsewhere, and a group of 16 such patches about 2500.
   const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
   const bool quick = std::getenv("PCSD_TEST_QUICK") != nullptr;  // the uncapped run's large groups under ASan
   Points clean = test::sphere(quick ? 1000 : 2000, 1.0, 11);

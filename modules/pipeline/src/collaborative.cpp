@@ -401,7 +401,7 @@ GroupResult Phase::process(Index seed) const {
       }
     } catch (const Error&) {
       result.failed = true;
-      result.t_spectral = seconds_since(t1);  // a solve that fails can be the slowest (Spectra's 1000 restarts)
+      result.t_spectral = seconds_since(t1);  // a solve that fails can be the slowest: it runs out of restarts
       return result;
     }
   }
