@@ -157,6 +157,22 @@ TEST_CASE("patch.max_points caps the patches of a dense region, and its points s
   CHECK(mse(c, dist) * 3.0 < mse(noisy, dist));
 }
 
+TEST_CASE("patch.shared: once enters a point that several members hold once per group", "[pipeline]") {
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  const Points noisy = test::noisy(test::sphere(2500, 1.0, 41), 0.02, 42);
+  RunSummary all, once;
+  denoise(small_config({"noise.sigma=0.02"}), Cloud{noisy, {}}, 2, &all);
+  const Points out = denoise(small_config({"noise.sigma=0.02", "patch.shared=once"}), Cloud{noisy, {}}, 2, &once);
+  const auto mean = [](const RunSummary& r, const char* key) { return std::get<double>(*r.find(key)); };
+  INFO("group points: all " << mean(all, "phase1.mean_group_points") << ", once " << mean(once, "phase1.mean_group_points"));
+  // Phase I matches on the same pilot, so the groups are the same; only their overlap is left out.
+  CHECK(mean(once, "phase1.mean_group_size") == mean(all, "phase1.mean_group_size"));
+  CHECK(mean(once, "phase1.mean_group_points") < 0.6 * mean(all, "phase1.mean_group_points"));
+  // No point of the seed's own patch is left out, so every point still has an estimate.
+  CHECK(count(once, "phase2.points_without_estimate") == 0);
+  CHECK(mse(out, dist) * 3.0 < mse(noisy, dist));
+}
+
 TEST_CASE("a cloud denser than σ runs on a random subset at spacing σ, and the other points are projected onto it",
           "[pipeline]") {
   // 10⁴ points on the unit sphere, ≈ 0.05 apart with the noise; at σ = 0.1, r0 (2.5 spacings) would be 1.2σ.

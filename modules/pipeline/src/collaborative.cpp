@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <unordered_set>
 
 namespace pcsd {
 namespace {
@@ -148,7 +149,7 @@ Points Phase::run() {
   WeightedMean mean(n);
   std::vector<Index> seeds;
   std::size_t groups = 0, skipped = 0, failed = 0, members = 0, extra_members = 0, boundary = 0, dropped = 0;
-  std::size_t largest = 0;
+  std::size_t largest = 0, columns = 0;
   double member_distance = 0, t_matching = 0, t_spectral = 0, t_sampling = 0, support = 0;
   for (;;) {
     const auto t0 = Clock::now();
@@ -182,6 +183,7 @@ Points Phase::run() {
         boundary += g.boundary ? 1 : 0;
         support += g.support_fraction;
         members += g.members;
+        columns += g.points;
         extra_members += g.members - 1;
         member_distance += g.member_distance_sum;
         dropped += g.dropped;
@@ -199,6 +201,7 @@ Points Phase::run() {
     summary->set(key("mean_group_size"), groups ? static_cast<double>(members) / groups : 0.0);
     summary->set(key("mean_member_distance"), extra_members ? member_distance / extra_members : 0.0);
     summary->set(key("mean_support_fraction"), groups ? support / groups : 0.0);
+    summary->set(key("mean_group_points"), groups ? static_cast<double>(columns) / groups : 0.0);
     summary->set(key("largest_group_points"), static_cast<long long>(largest));
     summary->set(key("boundary_groups"), static_cast<long long>(boundary));
     summary->set(key("skipped_groups"), static_cast<long long>(skipped));
@@ -303,7 +306,15 @@ GroupResult Phase::process(Index seed) const {
   result.t_matching = std::chrono::duration<double>(t1 - t0).count();
 
   // The collaborative patch: every member's points mapped onto the reference (Section 2.1), each column
-  // remembering its source point and member.
+  // remembering its source point and member. Neighbouring members overlap (fandisk at σ = 0.01: a group's
+  // 394 columns come from 140 points); with `patch.shared: once` a point enters only with the first member
+  // that holds it (the seed, then members by patch distance), so its noise enters the estimate once.
+  if (st_.patch.shared == "once") {
+    std::unordered_set<Index> seen;
+    for (Member& m : group)
+      m.points.erase(std::remove_if(m.points.begin(), m.points.end(), [&](Index i) { return !seen.insert(i).second; }),
+                     m.points.end());
+  }
   std::size_t N = 0;
   for (const Member& m : group) N += m.points.size();
   result.points = N;

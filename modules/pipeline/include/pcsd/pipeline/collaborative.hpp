@@ -55,6 +55,7 @@ struct PatchSettings {
   int min_points = 16;
   std::string sparse = "grow";
   int max_points = 0;
+  std::string shared = "all";
   template <class V>
   void visit(V& v) {
     using namespace config;
@@ -70,6 +71,10 @@ struct PatchSettings {
       "a patch with more than this many points within r0 is its max_points nearest (r0 adapts to dense "
       "regions of an unevenly sampled cloud, whose groups otherwise reach 10⁴ points); 0: no cap (the paper)",
       at_least(0));
+    v("shared", shared,
+      "a point that several members' patches hold: `all`: one column of the collaborative patch per member "
+      "(the paper); `once`: only the first member's (the seed, then members by patch distance)",
+      one_of({"all", "once"}));
   }
 };
 
