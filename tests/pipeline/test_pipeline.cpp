@@ -28,6 +28,7 @@ double mse_above(const Points& out, const Points& clean, double z, Dist dist) {
   return mse(cap, dist);
 }
 const auto count = [](const RunSummary& r, const char* key) { return std::get<long long>(*r.find(key)); };
+const auto mean = [](const RunSummary& r, const char* key) { return std::get<double>(*r.find(key)); };
 }  // namespace
 
 TEST_CASE("end to end: the collaborative method cuts the error on a noisy sphere at least 3x", "[pipeline]") {
@@ -163,7 +164,6 @@ TEST_CASE("patch.shared: once enters a point that several members hold once per 
   RunSummary all, once;
   denoise(small_config({"noise.sigma=0.02"}), Cloud{noisy, {}}, 2, &all);
   const Points out = denoise(small_config({"noise.sigma=0.02", "patch.shared=once"}), Cloud{noisy, {}}, 2, &once);
-  const auto mean = [](const RunSummary& r, const char* key) { return std::get<double>(*r.find(key)); };
   INFO("group points: all " << mean(all, "phase1.mean_group_points") << ", once " << mean(once, "phase1.mean_group_points"));
   // Phase I matches on the same pilot, so the groups are the same; only their overlap is left out.
   CHECK(mean(once, "phase1.mean_group_size") == mean(all, "phase1.mean_group_size"));
