@@ -39,11 +39,13 @@
 #    bunny −23/−12/−9/−16%, mech-holes-shark −6/−17/−10/−3%; fandisk, 3 seeds at σ = 0.005/0.01/0.02:
 #    −1/−1/−8%).
 #  - where the point spacing is below σ (dense scans), the method runs on a random subset at spacing σ of
-#    at least 10⁴ points, and the other points are projected onto it (pipeline.thin: 1): r0 and the window,
-#    tied to the spacing, shrink against the noise otherwise. One seed, 5·10⁴ samples at 1%/2% of the size:
-#    fandisk −1/−29%, elephant −3/−20%, blade −26/+16% (its sheets merge in the noise at 2%), 1.3–6.5x
-#    faster; elephant at 10⁵/10⁶ points and 1%: −28/−58%, 3.7x/29x faster. Without the floor, mesh vertices
-#    with σ > spacing lost (fandisk 4%: 2.2x the MSE); clouds of ≤ 10⁴ points are left whole.
+#    at least 3·10⁴ points, and the other points are projected onto it (pipeline.thin: 1): r0 and the window,
+#    tied to the spacing, shrink against the noise otherwise. Elephant at 10⁵/10⁶ points and 1%: −28/−58%,
+#    3.7x/29x faster (with a 10⁴ floor). Against a 10⁴ floor, 3·10⁴ leaves mesh-sized clouds whole, which
+#    subsets lost on (1.3–2.6·10⁴ vertices at 1–2%: whole 4–26% better in 10 of 11 cells), and is 2–27%
+#    better in 7 of the 8 larger clouds where it binds (5·10⁴ samples of fandisk, elephant, blade; bunny00,
+#    refined_elephant; 1–2%), +26% on blade's samples at 1% (its sheets merge in the noise), 1.6–3.9x
+#    slower there. Clouds of ≤ 3·10⁴ points are never thinned.
 #  - an estimated σ is checked against what the MLS pilot removes with it (noise.check: pilot): where the
 #    residual is flatter than a Gaussian (RMS / robust scale < 0.86, a two-mode mixture), the fits span two
 #    sheets closer than the fitting ball (blades, a thin tube's two sides), and σ is lowered until it reads
@@ -56,7 +58,7 @@ noise:
 pipeline:
   phases: 2
   thin: 1.0              # a cloud denser than σ runs on a random subset at spacing σ, the rest is projected
-  thin_min_points: 10000 # but the subset keeps at least this many points
+  thin_min_points: 30000 # but the subset keeps at least this many points
 pilot:
   type: mls              # σ-aware radius (radius_units: auto), robust: 3 (Tukey cut at 3σ)
   scales: 3              # per point the widest of 1, 1.25, 1.56 × that radius its fits agree on (LPA-ICI)

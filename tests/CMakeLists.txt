@@ -2,7 +2,7 @@ include(Catch)
 
 add_executable(pcsd_tests
   test_main.cpp
-  core/test_config.cpp core/test_registry.cpp core/test_io.cpp core/test_kdtree.cpp
+  core/test_config.cpp core/test_registry.cpp core/test_io.cpp core/test_kdtree.cpp core/test_local_fit.cpp
   metrics/test_metrics.cpp
   baselines/test_mls.cpp
   sampling/test_fps.cpp laplacian/test_laplacian.cpp shrinkage/test_shrinkage.cpp

@@ -195,7 +195,7 @@ TEST_CASE("a cloud denser than σ runs on a random subset at spacing σ, and the
   for (const Vec3& x : out) far += std::abs(dist(x)) > 0.2;
   CHECK(far < noisy.size() / 200);
   if (std::getenv("PCSD_TEST_QUICK")) return;  // the larger runs cost minutes under the sanitizers
-  // The floor: a subset of at least thin_min_points (the default, 10⁴, leaves this cloud whole).
+  // The floor: a subset of at least thin_min_points (the default, 3·10⁴, leaves this cloud whole).
   denoise(small_config({"noise.sigma=0.1", "pipeline.thin_min_points=5000"}), Cloud{noisy, {}}, 2, &floored);
   const auto floor_subset = std::get<long long>(*floored.find("thin.points"));
   CHECK(floor_subset > 4700);

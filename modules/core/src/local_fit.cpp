@@ -117,6 +117,24 @@ bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, st
   return fit_local_quadric(points, idx, w, h, 2, out);
 }
 
+Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k) {
+  std::vector<Neighbor> nn, foot;
+  LocalQuadric q;
+  const bool fitted = fit_knn_quadric(points, tree, x, k, nn, q);
+  if (nn.empty()) tree.knn(x, 1, nn);
+  const Vec3& nearest = points[nn[0].index];
+  if (!fitted) return nearest;
+  const Vec3 y = q.project(x);
+  if (!y.allFinite()) return nearest;
+  // A foot outside the fit's support (farther from every point than the fitted points lie from the
+  // nearest one) is the quadric's extrapolation, not the surface: on man at 1% (pipeline.thin's
+  // projection) such feet lay 10–15σ from points whose input was within σ of the mesh.
+  double support2 = 0.0;
+  for (const Neighbor& n : nn) support2 = std::max(support2, (points[n.index] - nearest).squaredNorm());
+  tree.knn(y, 1, foot);
+  return foot[0].dist2 > support2 ? nearest : y;
+}
+
 std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tree, int k, int threads) {
   std::vector<LocalSurface> out(points.size());
   parallel_for(

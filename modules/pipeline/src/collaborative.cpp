@@ -527,12 +527,7 @@ Points CollaborativeDenoiser::denoise(const Cloud& noisy, const RunContext& cont
   parallel_for(
       noisy.size(), ctx.threads,
       [&](std::size_t i) {
-        if (done[i]) return;
-        const Vec3& x = noisy.points[i];
-        std::vector<Neighbor> nn;
-        LocalQuadric q;
-        const Vec3 y = fit_knn_quadric(denoised, tree, x, kProjectionPoints, nn, q) ? q.project(x) : denoised[nn[0].index];
-        out[i] = y.allFinite() ? y : denoised[nn[0].index];
+        if (!done[i]) out[i] = project_knn_quadric(denoised, tree, noisy.points[i], kProjectionPoints);
       },
       256);
   return out;

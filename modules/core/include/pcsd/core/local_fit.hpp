@@ -51,6 +51,11 @@ double fitted_height_variance(const Points& points, const std::vector<Index>& in
 bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k, std::vector<Neighbor>& nn,
                      LocalQuadric& out);
 
+/// x projected onto the order-2 fit over its k nearest points of `points` (fit_knn_quadric). Where the fit
+/// fails, or its foot lies farther from every point than the fitted points lie from the nearest of them
+/// (the quadric extrapolated), the nearest point instead. `points` must not be empty.
+Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k);
+
 /// Per-point local surface of a cloud: unit normal, principal directions and curvatures, from a
 /// quadric fit over the k nearest neighbours. Normals are oriented consistently only locally.
 struct LocalSurface {

@@ -28,7 +28,7 @@ struct PipelineSettings {
   int phases = 2;
   int phase2_passes = 1;
   double thin = 1.0;
-  int thin_min_points = 10000;
+  int thin_min_points = 30000;
   template <class V>
   void visit(V& v) {
     v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
@@ -43,7 +43,7 @@ struct PipelineSettings {
       config::at_least(0.0));
     v("thin_min_points", thin_min_points,
       "the subset keeps at least this many points (a coarse subset loses the shape: fandisk's 6475 vertices at "
-      "4% noise thinned to 1400 points doubled the MSE)",
+      "4% noise thinned to 1400 points doubled the MSE; mesh clouds of 1.3-2.6e4 vertices lost 4-26% to a 1e4 floor)",
       config::at_least(1));
   }
 };
