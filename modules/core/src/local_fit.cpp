@@ -120,8 +120,7 @@ bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, st
 Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k) {
   std::vector<Neighbor> nn, foot;
   LocalQuadric q;
-  const bool fitted = fit_knn_quadric(points, tree, x, k, nn, q);
-  if (nn.empty()) tree.knn(x, 1, nn);
+  const bool fitted = fit_knn_quadric(points, tree, x, k, nn, q);  // fills nn whenever points is not empty
   const Vec3& nearest = points[nn[0].index];
   if (!fitted) return nearest;
   const Vec3 y = q.project(x);
