@@ -51,10 +51,17 @@
 #    sheets closer than the fitting ball (blades, a thin tube's two sides), and σ is lowered until it reads
 #    0.95. It moves 5 of 300 survey cells (50 models at 0.1–4% of their size), all with σ̂ = 1.6–3.1σ:
 #    turbine at 1% 2.76× → 0.60× its input's MSE, knot1 at 4% 1.05× → 0.86×, knot2 at 2% 1.00× → 0.14×.
+#  - below 0.2 spacings (nearly clean inputs) the estimate is at most 1.5× the residual scale of the
+#    cloud's quietest parts (noise.bound: quiet): i.i.d. noise is the same everywhere, a coarse model's
+#    misfit is not. It moves 17 of 49 models at 0.1% of their size: elk and dino (each of 3 noise seeds)
+#    and cow (seed 2) come back below their input's MSE instead of above it, hand at 1.34–1.41× instead
+#    of 1.74–1.79×, and anchor_dense at 0.45–0.51× instead of 0.31–0.32× (docs/results.md, "A bound from
+#    the quietest parts").
 method: pcsd
 noise:
   sigma: auto            # estimated from the data; give a number when it is known
   check: pilot           # lower an estimate under which the pilot's fits span two sheets (sigma_check.hpp)
+  bound: quiet           # below 0.2 spacings, at most 1.5× the residual scale of the cloud's quietest parts
 pipeline:
   phases: 2
   thin: 1.0              # a cloud denser than σ runs on a random subset at spacing σ, the rest is projected

@@ -4,6 +4,7 @@ method: pcsd
 noise:
   sigma: auto
   check: none            # the paper takes σ as known; our estimate is used as it comes
+  bound: none
 pipeline:
   phases: 2              # phase I hard thresholding, phase II Wiener filtering
   thin: 0                # every point takes part, however dense the cloud

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -120,4 +121,30 @@ TEST_CASE("the noise estimate stays within 20% on a thin tube whose radius is a 
   // put (×1.13). Taken for a ball inside the noise, the ladder climbed into the tube's cross-section on
   // seed 1 (3.95σ; seeds 2 and 3 read 0.96σ and 0.99σ, on the edge of the same test).
   check_vertices("knot1", 0.02);
+}
+
+TEST_CASE("a nearly clean estimate is bounded by the scale of the cloud's quietest parts", "[noise]") {
+  // A grid (spacing h) that is flat on 40% of its extent and carries bumps of height h and wavelength 4h
+  // on the rest, with noise of 0.03h: the bumps' misfit to a quadric dominates the median residual, and
+  // the flat part reads the noise. Without the bound (noise.bound: none) the estimate reads 2.1σ, with it
+  // 1.3σ (each of seeds 1–3): the bound is 1.5× the quiet parts' lowest decile, about 0.9σ here.
+  const int side = 100;
+  const double h = 1.0 / side, sigma = 0.03 * h;
+  Points clean;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const double x = i * h, y = j * h;
+      const double bump = x < 0.4 ? 0.0 : h * std::sin(2 * M_PI * x / (4 * h) + 0.7) * std::sin(2 * M_PI * y / (4 * h) + 0.3);
+      clean.push_back(Vec3(x, y, bump));
+    }
+  for (const std::uint64_t seed : noise_seeds()) {
+    const Points noisy = test::noisy(clean, sigma, seed);
+    const KdTree tree(noisy);
+    const double estimate = estimate_noise_sigma(noisy, tree, 2);
+    const double whole = estimate_noise_sigma(noisy, tree, 2, kNoiseSamples, 0.0, false);
+    INFO("seed " << seed << " sigma " << sigma << " estimate " << estimate << " without the bound " << whole);
+    CHECK(estimate > 0.8 * sigma);
+    CHECK(estimate < 1.5 * sigma);
+    CHECK(whole > 1.8 * sigma);
+  }
 }

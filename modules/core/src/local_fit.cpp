@@ -201,10 +201,42 @@ bool loo_residual(const Points& p, const std::vector<Index>& idx, const Vec3& x,
   return std::isfinite(out);
 }
 
+/// Leave-out residuals of one rung of the noise estimate's ladder, at their samples' positions.
+struct RungResiduals {
+  Points where;
+  std::vector<double> residual;
+};
+
+/// The noise is the same everywhere on the cloud; a shape's departure from a quadric is not (on a
+/// coarsely meshed curved model it grows with the curvature). So σ is at most the residual scale of
+/// the cloud's quietest parts: the 10th percentile, over the samples, of 1.4826 × the median |residual|
+/// of their kLocal nearest samples, × kMargin. For pure noise that percentile reads 0.74σ (the median
+/// of 32 |residuals| has a relative sd of 0.21), so the bound is 1.1σ there and does not bind.
+double quiet_scale(const RungResiduals& rung, int threads) {
+  constexpr std::size_t kLocal = 32;
+  constexpr double kMargin = 1.5;
+  const std::size_t n = rung.residual.size();
+  if (n < 10 * kLocal) return std::numeric_limits<double>::infinity();
+  const KdTree tree(rung.where);
+  std::vector<double> local(n);
+  parallel_for(
+      n, threads,
+      [&](std::size_t s) {
+        std::vector<Neighbor> nn;
+        tree.knn(rung.where[s], kLocal, nn);
+        std::vector<double> r(nn.size());
+        for (std::size_t k = 0; k < nn.size(); ++k) r[k] = rung.residual[nn[k].index];
+        local[s] = 1.4826 * median(std::move(r));
+      },
+      64);
+  std::nth_element(local.begin(), local.begin() + static_cast<std::ptrdiff_t>(n / 10), local.end());
+  return kMargin * local[n / 10];
+}
+
 }  // namespace
 
 double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples,
-                            double spacing) {
+                            double spacing, bool quiet_bound) {
   if (points.size() < 16) return 0.0;
   if (!(spacing > 0.0)) spacing = median_spacing(points, tree, threads);
   if (!(spacing > 0.0)) return 0.0;
@@ -224,7 +256,9 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   // the sample's own height, which bends the fitted surface away from the sample at the centre and
   // inflates the estimate (+10% on a plane at σ ≈ spacing). `count` is the median number of points of
   // the (unthinned) cloud within R of a point.
-  auto residual_scale = [&](double R, double& count) {
+  auto residual_scale = [&](double R, double& count, RungResiduals& rung) {
+    rung.where.clear();
+    rung.residual.clear();
     std::vector<double> counts;
     std::vector<Neighbor> nn;
     for (std::size_t i = 0; i < points.size(); i += 1 + points.size() / 200) {
@@ -273,8 +307,9 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
           if (loo_residual(thin, idx, x, std::sqrt(near.back().dist2), res)) r[s] = res;
         },
         64);
-    r.erase(std::remove(r.begin(), r.end(), -1.0), r.end());
-    return 1.4826 * median(std::move(r));
+    for (std::size_t s = 0; s < samples; ++s)
+      if (r[s] >= 0.0) rung.where.push_back(points[s * stride]), rung.residual.push_back(r[s]);
+    return 1.4826 * median(rung.residual);
   };
   // The smallest radius on a geometric ladder that is wide compared with the σ it measures: smaller
   // ones follow the noise (underestimate), larger ones add shape misfit (overestimate). Between the
@@ -283,7 +318,8 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
   // marginal (fandisk σ = 0.02: +5% or +22% by noise seed).
   double R = 1.5 * spacing;  // ≈ the 12 nearest points: the ladder starts at kMinPoints
   double count = 0.0;
-  double sigma = residual_scale(R, count);
+  RungResiduals rung, next_rung;
+  double sigma = residual_scale(R, count, rung);
   double narrow_R = 0.0, narrow_sigma = 0.0;  // the last rung that was not wide
   auto at_width = [&]() {
     if (!(narrow_R > 0.0) || !(narrow_sigma > 0.0) || !(sigma > 0.0)) return sigma;
@@ -293,9 +329,19 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     const double u = g1 - g0 > 0.0 ? std::clamp(-g0 / (g1 - g0), 0.0, 1.0) : 1.0;
     return narrow_sigma * std::pow(sigma / narrow_sigma, u);
   };
+  // Below 0.2 spacings (nearly clean inputs) the reading is where a coarse curved model's misfit
+  // shows, so it is bounded by the scale of the cloud's quietest parts (quiet_scale). At 0.1% of the
+  // size that gave elk, dino and cow σ̂ = 2.2 / 1.9 / 2.1σ instead of 2.8 / 2.1 / 2.2σ (noise seed 1),
+  // and outputs below their input's MSE instead of above it. Dense CAD models lose some: their flat
+  // faces took the higher reading's extra smoothing for free (anchor_dense: 0.31× → 0.51× its input's
+  // MSE). At higher noise the residual scale varies for other reasons (thin parts, truncated balls):
+  // without the gate the bound read man at 4% as 0.55σ.
+  auto result = [&](double value) {
+    return quiet_bound && value < 0.2 * spacing ? std::min(value, quiet_scale(rung, threads)) : value;
+  };
   for (int step = 1; step < 16; ++step) {
     const bool wide = R >= kWidthPerSigma * sigma;
-    if (wide && sigma < 0.2 * R) return at_width();
+    if (wide && sigma < 0.2 * R) return result(at_width());
     // Where σ is comparable to R (densely sampled noisy clouds) the ball truncates the noise, and the
     // truncated scale grows with R while still passing the width test. A true noise scale stays put
     // on the next rung. A ball that lies inside the noise's slab, rather than across a surface, holds
@@ -318,14 +364,15 @@ double estimate_noise_sigma(const Points& points, const KdTree& tree, int thread
     // count test alone climbed into the tube's cross-section: σ̂ = 3.95σ, and the run returned the
     // cloud at 1.6× its input's MSE (0.23× with this test).
     double next_count = 0.0;
-    const double next = residual_scale(R * kGrowth, next_count);
+    const double next = residual_scale(R * kGrowth, next_count, next_rung);
     const bool inside_noise = count >= kMinPoints && next_count > std::pow(kGrowth, 2.5) * count &&
                               next_count * next > std::pow(kGrowth, 3.0) * count * sigma;
-    if (wide && !inside_noise && (next < 1.3 * sigma || count >= kMinPoints)) return at_width();
+    if (wide && !inside_noise && (next < 1.3 * sigma || count >= kMinPoints)) return result(at_width());
     if (!wide) narrow_R = R, narrow_sigma = sigma;
     R *= kGrowth;
     sigma = next;
     count = next_count;
+    std::swap(rung, next_rung);
   }
   return sigma;
 }

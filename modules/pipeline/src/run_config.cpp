@@ -93,7 +93,8 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
     // The estimator starts from the spacing, which the method (or a tiled run's plan) needs too: measured
     // once and handed on (at 10⁷ points the pass took 168 s on one thread).
     ctx.spacing = median_spacing(run.centred.points, tree, threads);
-    ctx.sigma = estimate_noise_sigma(run.centred.points, tree, threads, kNoiseSamples, ctx.spacing);
+    ctx.sigma = estimate_noise_sigma(run.centred.points, tree, threads, kNoiseSamples, ctx.spacing,
+                                     config.noise.bound == "quiet");
     const double estimated = ctx.sigma;
     if (config.noise.check == "pilot" && run.denoiser->uses_sigma())
       ctx.sigma = check_sigma(run.centred.points, tree, ctx.spacing, ctx.sigma, threads, summary);

@@ -67,10 +67,12 @@ std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tre
 
 /// Robust estimate of the std of i.i.d. Gaussian noise on each coordinate: 1.4826 × the median absolute
 /// leave-one-out residual of local quadric fits, with neighbourhoods grown until they are wide compared
-/// with the noise (so the fitted surface cannot follow it). Deterministic; uses ≤ `max_samples` points.
+/// with the noise (so the fitted surface cannot follow it). With `quiet_bound`, below 0.2 spacings it is
+/// at most 1.5× the residual scale of the cloud's quietest parts (i.i.d. noise is the same everywhere, a
+/// coarse model's misfit is not). Deterministic; uses ≤ `max_samples` points.
 /// `spacing` is the cloud's median_spacing if the caller has it (0 = measure it here).
 constexpr std::size_t kNoiseSamples = 20000;
 double estimate_noise_sigma(const Points& points, const KdTree& tree, int threads, std::size_t max_samples = kNoiseSamples,
-                            double spacing = 0.0);
+                            double spacing = 0.0, bool quiet_bound = true);
 
 }  // namespace pcsd

@@ -21,6 +21,7 @@ namespace pcsd {
 struct NoiseSettings {
   config::AutoNumber sigma;  ///< absolute noise std, or automatic
   std::string check = "pilot";
+  std::string bound = "quiet";
   template <class V>
   void visit(V& v) {
     using namespace config;
@@ -29,6 +30,11 @@ struct NoiseSettings {
       "with sigma: auto. `pilot`: where the MLS pilot's residuals at the estimate are flatter than a Gaussian "
       "(its fits span two sheets), lower the estimate until they are not (sigma_check.hpp); `none`: keep it",
       one_of({"pilot", "none"}));
+    v("bound", bound,
+      "with sigma: auto. `quiet`: below 0.2 point spacings, the estimate is at most 1.5× the residual scale "
+      "of the cloud's quietest parts (i.i.d. noise is the same everywhere, a coarse model's misfit is not; "
+      "a scanner's noise may not be); `none`: the whole cloud's scale",
+      one_of({"quiet", "none"}));
   }
 };
 
