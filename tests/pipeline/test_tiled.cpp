@@ -167,3 +167,33 @@ TEST_CASE("a spilled cloud gives back its points and normals, across the file's 
   CHECK(range[2] == cloud.points[n - 1]);
   CHECK_THROWS_AS(SpilledCloud(cloud, "/nonexistent-folder"), InputError);
 }
+
+TEST_CASE("a cloud that lists points more than once runs on each point once, whole or tiled", "[pipeline][tiled]") {
+  // Two exports of one scan concatenated: every copy carries the same noise as its original. Run as
+  // given, each copy would be the other's nearest neighbour (the σ estimate's fits pass through it).
+  const Cloud once{test::noisy(tube(std::getenv("PCSD_TEST_QUICK") ? 1500 : 3000, 31), 0.04, 32), {}};
+  Cloud listed = once;
+  Rng rng(33);
+  std::vector<Index> again(once.size());
+  for (std::size_t i = 0; i < again.size(); ++i) again[i] = static_cast<Index>(i);
+  for (std::size_t i = again.size() - 1; i > 0; --i) std::swap(again[i], again[rng.below(i + 1)]);
+  for (const Index i : again) listed.points.push_back(once.points[i]);
+  for (std::size_t i = 0; i < 100; ++i) listed.points.push_back(once.points[i]);
+  const RunConfig config = tiled_config({});  // σ estimated
+  const Points expected = denoise(config, once, 2, nullptr);
+  RunSummary summary;
+  std::vector<std::size_t> stage_sizes;
+  const Points whole = denoise(config, listed, 2, &summary,
+                               [&](const std::string&, const Points& estimate) { stage_sizes.push_back(estimate.size()); });
+  INFO(summary.to_text());
+  CHECK(std::get<long long>(*summary.find("points_repeated")) == static_cast<long long>(once.size() + 100));
+  REQUIRE(whole.size() == listed.size());
+  for (const std::size_t n : stage_sizes) CHECK(n == listed.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < once.size(); ++i) wrong += whole[i] != expected[i];
+  for (std::size_t k = 0; k < once.size(); ++k) wrong += whole[once.size() + k] != expected[again[k]];
+  for (std::size_t i = 0; i < 100; ++i) wrong += whole[2 * once.size() + i] != expected[i];
+  CHECK(wrong == 0);
+  const Points tiled = denoise(config, listed, 2, nullptr, {}, {}, tile_settings(6.0, 0.0, 1, std::filesystem::temp_directory_path()));
+  CHECK(differing(tiled, whole) == 0);
+}

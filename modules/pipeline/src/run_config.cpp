@@ -9,10 +9,63 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <numeric>
+
 namespace pcsd {
 namespace {
 constexpr const char* kCollaborative = "pcsd";
+
+/// A cloud that lists a point more than once (two exports concatenated, a mesh's seam vertices written
+/// per face) holds one measurement several times. Run as given, each copy is the other's nearest
+/// neighbour: the σ estimate's leave-one-out fits pass through the copy left in, and every patch holds
+/// the point twice (fandisk at σ = 0.01 listed twice read σ̂ = 0.45σ and came back at 0.81× its input's
+/// MSE, against 0.12× listed once). So the run sees each point once, at its first place. Points are the
+/// same when their coordinates are, to the bit (a total order, whatever the values).
+std::shared_ptr<const std::vector<Index>> merge_repeats(Cloud& cloud) {
+  const Points& p = cloud.points;
+  auto bits = [&](Index i) {
+    std::array<std::uint64_t, 3> b;
+    std::memcpy(b.data(), p[i].data(), sizeof(b));
+    return b;
+  };
+  std::vector<Index> order(p.size());
+  std::iota(order.begin(), order.end(), Index{0});
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+    const auto ba = bits(a), bb = bits(b);
+    return ba != bb ? ba < bb : a < b;
+  });
+  std::vector<Index> first(p.size());  // the first input point with the same coordinates
+  bool repeated = false;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const bool same = k > 0 && bits(order[k]) == bits(order[k - 1]);
+    first[order[k]] = same ? first[order[k - 1]] : order[k];
+    repeated = repeated || same;
+  }
+  if (!repeated) return nullptr;
+  auto where = std::make_shared<std::vector<Index>>(p.size());
+  Cloud distinct;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (first[i] != i) {
+      (*where)[i] = (*where)[first[i]];  // first[i] < i: placed already
+      continue;
+    }
+    (*where)[i] = static_cast<Index>(distinct.points.size());
+    distinct.points.push_back(p[i]);
+    if (cloud.has_normals()) distinct.normals.push_back(cloud.normals[i]);
+  }
+  cloud = std::move(distinct);
+  return where;
 }
+
+Points expand_repeats(const std::vector<Index>& where, const Points& distinct) {
+  Points out(where.size());
+  for (std::size_t i = 0; i < where.size(); ++i) out[i] = distinct[where[i]];
+  return out;
+}
+}  // namespace
 
 RunConfig RunConfig::load(const std::string& file, const std::vector<std::string>& assignments) {
   return resolve(config::load(file, assignments));
@@ -74,12 +127,16 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
   run.centre = run.box.empty() ? Vec3::Zero() : Vec3(0.5 * (run.box.min + run.box.max));
   run.centred = std::move(cloud);
   for (Vec3& p : run.centred.points) p -= run.centre;
+  const std::size_t points_in = run.centred.size();
+  run.repeats = merge_repeats(run.centred);
+  if (summary) summary->set("points_repeated", static_cast<long long>(points_in - run.centred.size()));
 
   RunContext& ctx = run.context;
   if (on_stage)
-    ctx.on_stage = [on_stage = std::move(on_stage), centre = run.centre](const std::string& stage, Points estimate) {
+    ctx.on_stage = [on_stage = std::move(on_stage), centre = run.centre, repeats = run.repeats,
+                    distinct = run.centred.size()](const std::string& stage, Points estimate) {
       for (Vec3& p : estimate) p += centre;
-      on_stage(stage, estimate);
+      on_stage(stage, repeats && estimate.size() == distinct ? expand_repeats(*repeats, estimate) : estimate);
     };
   ctx.on_progress = std::move(on_progress);
   ctx.threads = threads;
@@ -135,6 +192,8 @@ Points finish_run(const PreparedRun& run, Points out, const SpilledCloud* spille
       std::copy(piece.begin(), piece.end(), out.begin() + static_cast<std::ptrdiff_t>(begin));
     }
   }
+  // A method that keeps its points gives one per distinct point; each repeat gets its point's.
+  if (run.repeats && denoiser.keeps_points()) out = expand_repeats(*run.repeats, out);
   if (RunSummary* summary = run.context.summary) {
     summary->set(denoiser.keeps_points() ? "points_restored" : "points_dropped", static_cast<long long>(replaced));
     summary->set("points_out", static_cast<long long>(out.size()));

@@ -65,11 +65,14 @@ Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* su
                const TileSettings& tiles = {});
 
 /// denoise() in two pieces, for a run whose tiles are shared among processes (apps/mpi.cpp), or a caller
-/// that hands over its cloud instead of keeping a copy. prepare_run moves the cloud to its box centre, sets σ (estimating it for `auto`, with the spacing) and makes the
-/// method; finish_run takes the method's output on the centred cloud, restores implausible points, records
-/// `points_restored` (or `points_dropped`) and `points_out`, and moves the points back.
+/// that hands over its cloud instead of keeping a copy. prepare_run moves the cloud to its box centre,
+/// merges repeated points (the same coordinates to the bit: one measurement, listed more than once), sets
+/// σ (estimating it for `auto`, with the spacing) and makes the method; finish_run takes the method's
+/// output on the centred cloud, restores implausible points, gives every repeat its point's output,
+/// records `points_restored` (or `points_dropped`) and `points_out`, and moves the points back.
 struct PreparedRun {
-  Cloud centred;
+  Cloud centred;       ///< the input's distinct points, in the order they first appear, centred
+  std::shared_ptr<const std::vector<Index>> repeats;  ///< input point → its point in `centred`; null if none repeat
   Vec3 centre = Vec3::Zero();
   BoundingBox box;     ///< the input's
   RunContext context;  ///< threads, seed, σ, the summary and callbacks (on_stage gets uncentred points)
