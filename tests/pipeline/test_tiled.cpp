@@ -178,7 +178,18 @@ TEST_CASE("a cloud that lists points more than once runs on each point once, who
   for (std::size_t i = 0; i < again.size(); ++i) again[i] = static_cast<Index>(i);
   for (std::size_t i = again.size() - 1; i > 0; --i) std::swap(again[i], again[rng.below(i + 1)]);
   for (const Index i : again) listed.points.push_back(once.points[i]);
-  for (std::size_t i = 0; i < 100; ++i) listed.points.push_back(once.points[i]);
+  // And 100 of its points a third time, as float32 stores them (off by up to 2·10⁻⁶ here); inside the
+  // tube's ends and rim, so that the box, and with it every other digit of the run, stays the same.
+  std::vector<Index> third;
+  for (std::size_t i = 0; i < once.size() && third.size() < 100; ++i) {
+    const Vec3& x = once.points[i];
+    if (x.x() > 5.0 && x.x() < 35.0 && std::abs(x.y()) < 0.5 && std::abs(x.z()) < 0.5) third.push_back(static_cast<Index>(i));
+  }
+  REQUIRE(third.size() == 100);
+  for (const Index i : third) {
+    const Vec3& x = once.points[i];
+    listed.points.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()));
+  }
   const RunConfig config = tiled_config({});  // σ estimated
   const Points expected = denoise(config, once, 2, nullptr);
   RunSummary summary;
@@ -192,7 +203,7 @@ TEST_CASE("a cloud that lists points more than once runs on each point once, who
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < once.size(); ++i) wrong += whole[i] != expected[i];
   for (std::size_t k = 0; k < once.size(); ++k) wrong += whole[once.size() + k] != expected[again[k]];
-  for (std::size_t i = 0; i < 100; ++i) wrong += whole[2 * once.size() + i] != expected[i];
+  for (std::size_t k = 0; k < third.size(); ++k) wrong += whole[2 * once.size() + k] != expected[third[k]];
   CHECK(wrong == 0);
   const Points tiled = denoise(config, listed, 2, nullptr, {}, {}, tile_settings(6.0, 0.0, 1, std::filesystem::temp_directory_path()));
   CHECK(differing(tiled, whole) == 0);

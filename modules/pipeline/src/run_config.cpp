@@ -3,6 +3,7 @@
 #include "pcsd/core/geometry.hpp"
 #include "pcsd/core/kdtree.hpp"
 #include "pcsd/core/local_fit.hpp"
+#include "pcsd/core/parallel.hpp"
 #include "pcsd/core/registry.hpp"
 #include "pcsd/pipeline/builtins.hpp"
 #include "pcsd/pipeline/sigma_check.hpp"
@@ -10,8 +11,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
-#include <cstring>
 #include <numeric>
 
 namespace pcsd {
@@ -19,32 +18,36 @@ namespace {
 constexpr const char* kCollaborative = "pcsd";
 
 /// A cloud that lists a point more than once (two exports concatenated, a mesh's seam vertices written
-/// per face) holds one measurement several times. Run as given, each copy is the other's nearest
-/// neighbour: the σ estimate's leave-one-out fits pass through the copy left in, and every patch holds
-/// the point twice (fandisk at σ = 0.01 listed twice read σ̂ = 0.45σ and came back at 0.81× its input's
-/// MSE, against 0.12× listed once). So the run sees each point once, at its first place. Points are the
-/// same when their coordinates are, to the bit (a total order, whatever the values).
-std::shared_ptr<const std::vector<Index>> merge_repeats(Cloud& cloud) {
+/// per face, a scan saved again at lower precision and appended) holds one measurement several times.
+/// Run as given, each copy is the other's nearest neighbour: the σ estimate's leave-one-out fits pass
+/// through the copy left in, and every patch holds the point twice. Fandisk at σ = 0.01 listed twice read
+/// σ̂ = 0.45σ and came back at 0.81× its input's MSE, against 0.12× listed once; listed again with six
+/// decimals it read σ̂ = 1.3·10⁻⁴σ, and the run left the cloud as it was. So points closer than kRepeat of the
+/// cloud's largest side are one point, at its first place: float32 storage moves a coordinate by 6·10⁻⁸ of
+/// its size, six decimals move a unit-sized model's by 5·10⁻⁷, and merging two distinct points that close
+/// moves either by less than any noise this method is for (0.1% of the size and up).
+constexpr double kRepeat = 1e-6;
+
+/// `tree` is the cloud's; when this returns a map, the cloud has changed under it.
+std::shared_ptr<const std::vector<Index>> merge_repeats(Cloud& cloud, const KdTree& tree, double tolerance, int threads) {
   const Points& p = cloud.points;
-  auto bits = [&](Index i) {
-    std::array<std::uint64_t, 3> b;
-    std::memcpy(b.data(), p[i].data(), sizeof(b));
-    return b;
-  };
-  std::vector<Index> order(p.size());
-  std::iota(order.begin(), order.end(), Index{0});
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
-    const auto ba = bits(a), bb = bits(b);
-    return ba != bb ? ba < bb : a < b;
-  });
-  std::vector<Index> first(p.size());  // the first input point with the same coordinates
-  bool repeated = false;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const bool same = k > 0 && bits(order[k]) == bits(order[k - 1]);
-    first[order[k]] = same ? first[order[k - 1]] : order[k];
-    repeated = repeated || same;
+  if (p.size() < 2) return nullptr;
+  std::vector<Index> first(p.size());  // the point each one is merged into (itself if none)
+  std::iota(first.begin(), first.end(), Index{0});
+  {
+    std::vector<unsigned char> repeated(p.size(), 0);
+    parallel_for(p.size(), threads, [&](std::size_t i) { repeated[i] = tree.count(p[i], tolerance) > 1; }, 1024);
+    if (std::find(repeated.begin(), repeated.end(), 1) == repeated.end()) return nullptr;
+    // In index order, so that the result is the same whatever the thread count: a point not merged yet
+    // takes every later one within the tolerance that is not merged yet.
+    std::vector<Neighbor> near;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!repeated[i] || first[i] != i) continue;
+      tree.radius(p[i], tolerance, near);
+      for (const Neighbor& n : near)
+        if (n.index > i && first[n.index] == n.index) first[n.index] = static_cast<Index>(i);
+    }
   }
-  if (!repeated) return nullptr;
   auto where = std::make_shared<std::vector<Index>>(p.size());
   Cloud distinct;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -128,7 +131,15 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
   run.centred = std::move(cloud);
   for (Vec3& p : run.centred.points) p -= run.centre;
   const std::size_t points_in = run.centred.size();
-  run.repeats = merge_repeats(run.centred);
+  std::unique_ptr<KdTree> tree;  // the centred cloud's, kept for the σ estimate if the merge leaves it as it is
+  {
+    StageTimer timer(summary, "repeats");
+    tree = std::make_unique<KdTree>(run.centred.points);
+    // At least 10⁻¹⁵⁰ (its square still positive): the tree keeps only points strictly inside the radius,
+    // and a cloud of one point repeated has a box of size 0.
+    run.repeats = merge_repeats(run.centred, *tree, std::max(kRepeat * run.box.largest_side(), 1e-150), threads);
+    if (run.repeats || !config.noise.sigma.automatic) tree.reset();
+  }
   if (summary) summary->set("points_repeated", static_cast<long long>(points_in - run.centred.size()));
 
   RunContext& ctx = run.context;
@@ -146,15 +157,15 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
   if (config.noise.sigma.automatic) {
     if (ctx.on_progress) ctx.on_progress("noise estimate", 0, 0);
     StageTimer timer(summary, "sigma_estimate");
-    const KdTree tree(run.centred.points);
+    if (!tree) tree = std::make_unique<KdTree>(run.centred.points);
     // The estimator starts from the spacing, which the method (or a tiled run's plan) needs too: measured
     // once and handed on (at 10⁷ points the pass took 168 s on one thread).
-    ctx.spacing = median_spacing(run.centred.points, tree, threads);
-    ctx.sigma = estimate_noise_sigma(run.centred.points, tree, threads, kNoiseSamples, ctx.spacing,
+    ctx.spacing = median_spacing(run.centred.points, *tree, threads);
+    ctx.sigma = estimate_noise_sigma(run.centred.points, *tree, threads, kNoiseSamples, ctx.spacing,
                                      config.noise.bound == "quiet");
     const double estimated = ctx.sigma;
     if (config.noise.check == "pilot" && run.denoiser->uses_sigma())
-      ctx.sigma = check_sigma(run.centred.points, tree, ctx.spacing, ctx.sigma, threads, summary);
+      ctx.sigma = check_sigma(run.centred.points, *tree, ctx.spacing, ctx.sigma, threads, summary);
     if (summary)
       summary->set("sigma", ctx.sigma == estimated
                                 ? fmt::format("{:.6g} (estimated)", ctx.sigma)
@@ -163,6 +174,7 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
     ctx.sigma = config.noise.sigma.value;
     if (summary) summary->set("sigma", fmt::format("{:.6g} (given)", ctx.sigma));
   }
+  tree.reset();  // before run.centred, which it refers to, moves out
   return run;
 }
 
