@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace pcsd {
@@ -22,11 +23,30 @@ constexpr const char* kCollaborative = "pcsd";
 /// Run as given, each copy is the other's nearest neighbour: the σ estimate's leave-one-out fits pass
 /// through the copy left in, and every patch holds the point twice. Fandisk at σ = 0.01 listed twice read
 /// σ̂ = 0.45σ and came back at 0.81× its input's MSE, against 0.12× listed once; listed again with six
-/// decimals it read σ̂ = 1.3·10⁻⁴σ, and the run left the cloud as it was. So points closer than kRepeat of the
-/// cloud's largest side are one point, at its first place: float32 storage moves a coordinate by 6·10⁻⁸ of
-/// its size, six decimals move a unit-sized model's by 5·10⁻⁷, and merging two distinct points that close
-/// moves either by less than any noise this method is for (0.1% of the size and up).
-constexpr double kRepeat = 1e-6;
+/// decimals it read σ̂ = 1.3·10⁻⁴σ, and the run left the cloud as it was. So points closer than kRepeat
+/// of the cloud's typical distance to its kRepeatRank-th nearest point are one point, at its first place.
+/// Six decimals move fandisk's points by at most 9·10⁻⁷, 3·10⁻⁵ of that scale. Two distinct points
+/// that close (one in 10⁵ on a surface) move by a thousandth of a spacing when merged. The scale is a
+/// median over the cloud, and the rank is above the copies' count, so that neither the copies themselves,
+/// nor a far outlier, nor parts far apart move it (a bounding box would: two small clusters 10⁴ apart
+/// merged 95% of their points at 10⁻⁶ of the box).
+constexpr double kRepeat = 1e-3;
+constexpr std::size_t kRepeatRank = 8;
+
+double repeat_scale(const Points& p, const KdTree& tree, int threads) {
+  constexpr std::size_t kSamples = 10000;
+  const std::size_t stride = std::max<std::size_t>(1, p.size() / kSamples);
+  std::vector<double> d((p.size() + stride - 1) / stride, 0.0);
+  parallel_for(
+      d.size(), threads,
+      [&](std::size_t s) {
+        std::vector<Neighbor> nn;
+        tree.knn(p[s * stride], kRepeatRank + 1, nn);  // the point itself is the first
+        d[s] = nn.empty() ? 0.0 : std::sqrt(nn.back().dist2);
+      },
+      256);
+  return median(std::move(d));
+}
 
 /// `tree` is the cloud's; when this returns a map, the cloud has changed under it.
 std::shared_ptr<const std::vector<Index>> merge_repeats(Cloud& cloud, const KdTree& tree, double tolerance, int threads) {
@@ -136,8 +156,9 @@ PreparedRun prepare_run(const RunConfig& config, Cloud cloud, int threads, RunSu
     StageTimer timer(summary, "repeats");
     tree = std::make_unique<KdTree>(run.centred.points);
     // At least 10⁻¹⁵⁰ (its square still positive): the tree keeps only points strictly inside the radius,
-    // and a cloud of one point repeated has a box of size 0.
-    run.repeats = merge_repeats(run.centred, *tree, std::max(kRepeat * run.box.largest_side(), 1e-150), threads);
+    // and the scale of a cloud whose points are all repeated kRepeatRank times or more is 0.
+    const double tolerance = std::max(kRepeat * repeat_scale(run.centred.points, *tree, threads), 1e-150);
+    run.repeats = merge_repeats(run.centred, *tree, tolerance, threads);
     if (run.repeats || !config.noise.sigma.automatic) tree.reset();
   }
   if (summary) summary->set("points_repeated", static_cast<long long>(points_in - run.centred.size()));

@@ -66,7 +66,7 @@ Points denoise(const RunConfig& config, Cloud cloud, int threads, RunSummary* su
 
 /// denoise() in two pieces, for a run whose tiles are shared among processes (apps/mpi.cpp), or a caller
 /// that hands over its cloud instead of keeping a copy. prepare_run moves the cloud to its box centre,
-/// merges repeated points (closer than 10⁻⁶ of the box's largest side: one measurement, listed twice), sets
+/// merges repeated points (one measurement listed twice: closer than 10⁻³ of the cloud's scale), sets
 /// σ (estimating it for `auto`, with the spacing) and makes the method; finish_run takes the method's
 /// output on the centred cloud, restores implausible points, gives every repeat its point's output,
 /// records `points_restored` (or `points_dropped`) and `points_out`, and moves the points back.
