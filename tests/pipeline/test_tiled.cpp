@@ -199,6 +199,7 @@ TEST_CASE("a cloud that lists points more than once runs on each point once, who
   INFO(summary.to_text());
   CHECK(std::get<long long>(*summary.find("points_repeated")) == static_cast<long long>(once.size() + 100));
   REQUIRE(whole.size() == listed.size());
+  CHECK(!stage_sizes.empty());  // the stages' estimates
   for (const std::size_t n : stage_sizes) CHECK(n == listed.size());
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < once.size(); ++i) wrong += whole[i] != expected[i];
