@@ -8,6 +8,7 @@ noise: {kinds: [outliers], levels: [0.005, 0.01], units: relative, outlier_fract
 seeds: [1]
 methods:
   - {name: pcsd, config: ../default.yaml}
+  - {name: pcsd_strays, config: ../default.yaml, set: {pipeline.outliers: 6}}
   - {name: mls, config: ../mls.yaml}
   - {name: cgal_jet, set: {method: cgal_jet}}
   - {name: cgal_bilateral, set: {method: cgal_bilateral}}

@@ -28,3 +28,53 @@ TEST_CASE("a kNN-quadric projection lands on the surface, and never beyond the c
     CHECK((outside - Vec3(0.0, 0.0, 0.0)).norm() < 1e-9);
   }
 }
+
+TEST_CASE("stray points move onto the surface; surface points, creases and corners stay", "[core]") {
+  const double sigma = 0.002;
+  // A cube of side 1 at σ = 0.002, smoothed as a denoiser's output would be: the corners and edges are
+  // where a fit over 16 neighbours misses some of them by far more than σ.
+  const Points surface = test::noisy(test::cube(6000, 1.0, 5), 0.3 * sigma, 6);
+  Points cloud = surface;
+  Rng rng(7);
+  // Isolated points off the faces' middles (0.1 or more apart), out or in along the normal: 40 far from
+  // the surface (0.15-0.25, over twice the 16 nearest points' radius there), 20 nearer (0.02-0.15).
+  // Strays closer together hold each other's fits, and stay.
+  std::vector<std::size_t> far, near;
+  while (far.size() + near.size() < 60) {
+    const bool f = far.size() < 40;
+    const double u = 0.8 * (rng.uniform() - 0.5), v = 0.8 * (rng.uniform() - 0.5);
+    const double off = (f ? 0.15 + 0.1 * rng.uniform() : 0.02 + 0.13 * rng.uniform()) * (rng.uniform() < 0.5 ? 1.0 : -1.0);
+    const int face = static_cast<int>(rng.below(6)), axis = face / 2;
+    const double w = (face % 2 ? 1.0 : -1.0) * (0.5 + off);
+    const Vec3 x = axis == 0 ? Vec3(w, u, v) : axis == 1 ? Vec3(u, w, v) : Vec3(u, v, w);
+    bool apart = true;
+    for (std::size_t i = surface.size(); i < cloud.size(); ++i) apart = apart && (cloud[i] - x).norm() >= 0.1;
+    if (!apart) continue;
+    (f ? far : near).push_back(cloud.size());
+    cloud.push_back(x);
+  }
+  Points one = cloud, two = cloud;
+  const std::size_t moved = project_outliers(one, sigma, 6.0, 16, 1);
+  CHECK(project_outliers(two, sigma, 6.0, 16, 2) == moved);
+  CHECK(one == two);  // the thread count does not matter
+  for (std::size_t i = 0; i < surface.size(); ++i) CHECK(one[i] == surface[i]);
+  // Far strays land on the surface, 35-40 of the 40 within 5σ (nine cube seeds); the others land short, on a fit
+  // that another stray bends, or stay where a fit through strays holds them. None ends farther away.
+  std::size_t landed = 0;
+  double before = 0.0, after = 0.0;
+  for (const std::size_t i : far) {
+    const double d0 = std::abs(test::cube_distance(cloud[i], 1.0)), d1 = std::abs(test::cube_distance(one[i], 1.0));
+    landed += d1 < 5 * sigma;
+    CHECK(d1 <= d0);
+    before += d0, after += d1;
+  }
+  CHECK(landed >= 3 * far.size() / 4);
+  CHECK(after < 0.15 * before);
+  for (const std::size_t i : near)  // nearer ones stay, or move closer
+    CHECK(std::abs(test::cube_distance(one[i], 1.0)) <= std::abs(test::cube_distance(cloud[i], 1.0)));
+  CHECK(moved >= landed);
+  // Off: nothing moves.
+  Points off = cloud;
+  CHECK(project_outliers(off, sigma, 0.0, 16, 2) == 0);
+  CHECK(off == cloud);
+}

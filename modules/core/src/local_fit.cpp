@@ -134,6 +134,100 @@ Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x
   return foot[0].dist2 > support2 ? nearest : y;
 }
 
+std::size_t project_outliers(Points& points, double sigma, double threshold, std::size_t k, int threads) {
+  if (!(threshold > 0.0) || !(sigma > 0.0) || k < 6 || points.size() <= k) return 0;
+  // Each point's surface: a Tukey-reweighted quadric over its k nearest others (a stray point would
+  // otherwise hold its own fit), reweighted so that a stray point among them does not bend it, and the
+  // robust scale of its residuals. A fit is sound if
+  // that scale is at most kSound × σ: on smooth ground an output's neighbours lie within a fraction of
+  // σ of their quadric; a crease, a corner, or a neighbourhood of stray points fits worse.
+  constexpr double kSound = 2.0, kCut = 4.0, kSteep = 0.5;
+  constexpr int kReweightings = 3;
+  const Points in = points;
+  const KdTree tree(in);
+  std::vector<LocalQuadric> fit(in.size());
+  std::vector<double> support(in.size(), 0.0);
+  std::vector<char> sound(in.size(), 0);
+  parallel_for(
+      in.size(), threads,
+      [&](std::size_t j) {
+        std::vector<Neighbor> nn;
+        tree.knn(in[j], k + 1, nn);
+        const double h2 = nn.back().dist2;
+        if (!(h2 > 0.0)) return;
+        std::vector<Index> idx;
+        std::vector<double> w;
+        for (const Neighbor& n : nn)
+          if (n.index != j && idx.size() < k) idx.push_back(n.index), w.push_back(std::exp(-n.dist2 / h2));
+        std::vector<double> rw(idx.size()), r(idx.size());
+        LocalQuadric q;
+        if (!fit_local_quadric(in, idx, w, std::sqrt(h2), 2, q)) return;
+        for (int it = 0; it < kReweightings; ++it) {
+          for (std::size_t m = 0; m < idx.size(); ++m) rw[m] = tukey_biweight(q.residual(in[idx[m]]) / (kCut * sigma), w[m]);
+          LocalQuadric refit;
+          if (!fit_local_quadric(in, idx, rw, std::sqrt(h2), 2, refit)) break;
+          q = refit;
+        }
+        for (std::size_t m = 0; m < idx.size(); ++m) r[m] = std::abs(q.residual(in[idx[m]]));
+        fit[j] = q;
+        support[j] = std::sqrt(h2);
+        // Three quarters, not a median: a quadric passes through 6 of any 16 points, and near 8 of a
+        // sparse scatter of stray points, which a median would call sound.
+        const auto q3 = r.begin() + static_cast<std::ptrdiff_t>((3 * r.size() + 3) / 4 - 1);
+        std::nth_element(r.begin(), q3, r.end());
+        sound[j] = *q3 <= kSound * sigma;
+      },
+      64);
+  // A fit whose support is over twice the median of its neighbours' is a stray point's, reaching out to
+  // the surface: on fandisk's flat faces such fits pass within 2σ of most of their neighbours, and near
+  // the other stray points in the plane's extension.
+  std::vector<char> compact(in.size(), 0);
+  parallel_for(
+      in.size(), threads,
+      [&](std::size_t j) {
+        if (!sound[j]) return;
+        std::vector<Neighbor> nn;
+        tree.knn(in[j], k + 1, nn);
+        std::vector<double> around;
+        for (const Neighbor& n : nn)
+          if (n.index != j) around.push_back(support[n.index]);
+        compact[j] = support[j] <= 2.0 * median(std::move(around));
+      },
+      256);
+  for (std::size_t j = 0; j < in.size(); ++j) sound[j] = sound[j] && compact[j];
+  // A point stays if a sound fit among its k nearest (its own included) passes within threshold × σ of
+  // it, or it lies within the support of another point's sound fit, or it sits less steeply than 30°
+  // above a fit from that fit's point (off by under half their distance). Near a corner, fits sound over
+  // three quarters of their points bend towards the other faces and miss points there by 8-10σ (a cube
+  // at σ = 0.002), but those points lie within their support. Where the sampling is uneven (a CAD model's
+  // long triangles at 0.1% noise), a vertex far from the others lies along its neighbours' fits, missed
+  // by their curvature, not above them. A point that no fit holds, with a sound one among its
+  // neighbours, moves onto the nearest one (where the foot would leave that fit's support, onto the fit's
+  // foot of its own point).
+  std::vector<char> moved(in.size(), 0);
+  parallel_for(
+      in.size(), threads,
+      [&](std::size_t i) {
+        std::vector<Neighbor> nn;
+        tree.knn(in[i], k, nn);
+        Index target = static_cast<Index>(in.size());
+        for (const Neighbor& n : nn) {
+          const Index j = n.index;
+          if (!sound[j]) continue;
+          const double off = std::abs(fit[j].residual(in[i]));
+          if ((j != i && n.dist2 <= support[j] * support[j]) || off <= std::max(threshold * sigma, kSteep * std::sqrt(n.dist2)))
+            return;
+          if (target == in.size() && j != i) target = j;
+        }
+        if (target == in.size()) return;
+        const Vec3 y = fit[target].project(in[i]);
+        points[i] = y.allFinite() && (y - in[target]).norm() <= support[target] ? y : fit[target].project(in[target]);
+        moved[i] = 1;
+      },
+      256);
+  return static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
+}
+
 std::vector<LocalSurface> local_surfaces(const Points& points, const KdTree& tree, int k, int threads) {
   std::vector<LocalSurface> out(points.size());
   parallel_for(

@@ -569,6 +569,9 @@ double CollaborativeDenoiser::prepare_tiles(const Cloud& cloud, RunContext& ctx,
   // Sizes below that depend on the local density are taken at twice their value for an even sampling
   // (W points lie within √(W/π) spacings); a cloud sparser than that in places needs a wider halo.
   auto disc = [&](double points) { return 2.0 * std::sqrt(points / 3.14159265358979323846) * s; };
+  // pipeline.outliers reads three rounds of k nearest: a point's neighbours, their fits' points, and
+  // those points' own neighbourhoods (project_outliers).
+  if (params_.pipeline.outliers > 0.0) reach += 3.0 * disc(kProjectionPoints + 1);
   const int passes = params_.pipeline.phases == 2 ? 1 + params_.pipeline.phase2_passes : 1;
   for (int pass = 0; pass < passes; ++pass) {
     const int k = std::min(pass, 1);
@@ -624,7 +627,7 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
   if (ctx.on_stage) ctx.on_stage("pilot", pilot);
   const PhaseData one{pilot, noisy.points, nullptr, ctx.sigma, spacing};
   Points phase1 = Phase(params_.phases[0], one, 0, ctx).run();
-  if (params_.pipeline.phases == 1) return phase1;
+  if (params_.pipeline.phases == 1) return project_strays(std::move(phase1), ctx);
   if (ctx.on_stage) ctx.on_stage("phase1", phase1);
   // Phase II: groups, transforms and basis on the phase-I output, which is also the Wiener oracle.
   // Each further pass (beyond the paper) does the same on the previous pass's output; the coordinates
@@ -636,10 +639,18 @@ Points CollaborativeDenoiser::run(const Cloud& noisy, const RunContext& ctx, dou
   for (int pass = 1;; ++pass) {
     const PhaseData two{guide, noisy.points, &guide, ctx.sigma, spacing};
     Points out = Phase(params_.phases[1], two, 1, ctx, pass).run();
-    if (pass == params_.pipeline.phase2_passes) return out;
+    if (pass == params_.pipeline.phase2_passes) return project_strays(std::move(out), ctx);
     if (ctx.on_stage) ctx.on_stage("phase2_pass" + std::to_string(pass), out);
     guide = std::move(out);
   }
+}
+
+Points CollaborativeDenoiser::project_strays(Points out, const RunContext& ctx) const {
+  if (!(params_.pipeline.outliers > 0.0)) return out;
+  StageTimer timer(ctx.summary, "outliers");
+  const std::size_t moved = project_outliers(out, ctx.sigma, params_.pipeline.outliers, kProjectionPoints, ctx.threads);
+  if (ctx.summary) ctx.summary->set("outliers_projected", static_cast<long long>(moved));
+  return out;
 }
 
 void CollaborativeDenoiser::register_denoiser() {

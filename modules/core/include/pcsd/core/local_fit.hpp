@@ -56,6 +56,16 @@ bool fit_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, st
 /// (the quadric extrapolated), the nearest point instead. `points` must not be empty.
 Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x, std::size_t k);
 
+/// Stray points moved onto the surface. Each point gets a robust (Tukey-reweighted) quadric over its k
+/// nearest others. The fit is sound where three quarters of those lie within 2σ of it and its support
+/// (the k-th distance) is at most twice the median of its neighbours'. A point stays if it lies within
+/// `threshold` × σ of a sound fit among its k nearest (its own included), within the support of another
+/// point's sound fit, or less steeply than 30° above one, seen from its point.
+/// A point that no sound fit holds, with a sound one among its neighbours, moves onto the nearest such
+/// fit. Every test reads the positions as given, so the result depends on neither the order nor the
+/// thread count. Returns how many points moved; none if threshold or σ is ≤ 0.
+std::size_t project_outliers(Points& points, double sigma, double threshold, std::size_t k, int threads);
+
 /// Per-point local surface of a cloud: unit normal, principal directions and curvatures, from a
 /// quadric fit over the k nearest neighbours. Normals are oriented consistently only locally.
 struct LocalSurface {

@@ -29,6 +29,7 @@ struct PipelineSettings {
   int phase2_passes = 1;
   double thin = 1.0;
   int thin_min_points = 30000;
+  double outliers = 0.0;
   template <class V>
   void visit(V& v) {
     v("phases", phases, "1: phase I (hard thresholding) only; 2: phase I then phase II (Wiener)", config::between(1, 2));
@@ -45,6 +46,14 @@ struct PipelineSettings {
       "the subset keeps at least this many points (a coarse subset loses the shape: fandisk's 6475 vertices at "
       "4% noise thinned to 1400 points doubled the MSE; mesh clouds of 1.3-2.6e4 vertices lost 4-26% to a 1e4 floor)",
       config::at_least(1));
+    v("outliers", outliers,
+      "if > 0, stray measurements are moved onto the surface after the last phase: an output point that no "
+      "sound local fit of its 16 nearest holds (within this × σ, within a fit's support, or under 30° from "
+      "it) is moved onto the nearest such fit (project_outliers). No patch moves such a point: with 1% "
+      "uniform outliers on fandisk at 1% they held 96% of the output's squared error. 6 takes it to "
+      "2.7e-5 from 3.0e-4; but on nearly clean CAD models (0.1% noise) it moves vertices of long triangles "
+      "(cheese +28%, couplingdown +5% and +20% on two seeds), so it is off unless a cloud has strays; 0: off (the paper)",
+      config::at_least(0.0));
   }
 };
 
@@ -177,6 +186,8 @@ class CollaborativeDenoiser : public Denoiser {
  private:
   /// Pilot, phase I and phase II on `noisy`, whose noise σ (ctx.sigma) and spacing are known.
   Points run(const Cloud& noisy, const RunContext& ctx, double spacing) const;
+  /// pipeline.outliers: the output's isolated points moved onto the surface their neighbours fit.
+  Points project_strays(Points out, const RunContext& ctx) const;
   /// The share of a cloud of `points` points at this spacing and σ that a dense cloud runs on (1: all).
   double subset_fraction(double spacing, double sigma, std::size_t points) const;
   static std::vector<Index> subset(const Cloud& cloud, double keep, std::uint64_t seed);
