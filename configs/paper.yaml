@@ -8,6 +8,7 @@ noise:
 pipeline:
   phases: 2              # phase I hard thresholding, phase II Wiener filtering
   thin: 0                # every point takes part, however dense the cloud
+  outliers: 0            # every point stays where phase II puts it
 pilot:
   type: mls              # step 1: initial estimate by MLS (PCL's in the paper; radius unstated)
   robust: 0              # plain least squares, as PCL's

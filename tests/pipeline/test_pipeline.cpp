@@ -66,6 +66,28 @@ TEST_CASE("end to end on a noisy cube: 3x lower error, and edges sharper than ML
   CHECK(mse(near_out, dist) < mse(near_mls, dist));
 }
 
+TEST_CASE("stray points far from the surface end on it (pipeline.outliers)", "[pipeline]") {
+  const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
+  Points cloud = test::noisy(test::sphere(2500, 1.0, 1), 0.02, 2);  // σ ≈ 0.28 spacings
+  const std::size_t surface = cloud.size();
+  Rng rng(3);
+  while (cloud.size() < surface + 25) {  // 1%: uniform in the box grown by 0.3, kept 0.3 or more off the sphere
+    const Vec3 x = Vec3::Constant(-1.3) + 2.6 * rng.uniform3();
+    if (std::abs(dist(x)) >= 0.3) cloud.push_back(x);
+  }
+  RunSummary on_summary, off_summary;
+  const Points on = denoise(small_config({"noise.sigma=0.02", "pipeline.outliers=6"}), Cloud{cloud, {}}, 2, &on_summary);
+  const Points off = denoise(small_config({"noise.sigma=0.02"}), Cloud{cloud, {}}, 2, &off_summary);
+  INFO(on_summary.to_text());
+  CHECK(count(on_summary, "outliers_projected") >= 25);
+  CHECK(off_summary.find("outliers_projected") == nullptr);  // off by default
+  const Points strays_on(on.begin() + static_cast<std::ptrdiff_t>(surface), on.end());
+  const Points strays_off(off.begin() + static_cast<std::ptrdiff_t>(surface), off.end());
+  CHECK(mse(strays_on, dist) < 0.02 * 0.02);
+  CHECK(mse(strays_off, dist) > 0.05);  // where no patch moves them
+  CHECK(mse(on, dist) * 10.0 < mse(off, dist));
+}
+
 TEST_CASE("a second phase-II pass starts from the first pass's output and is reported apart", "[pipeline]") {
   const auto dist = [](const Vec3& x) { return x.norm() - 1.0; };
   const Points noisy = test::noisy(test::sphere(2500, 1.0, 31), 0.02, 32);

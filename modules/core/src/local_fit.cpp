@@ -136,11 +136,10 @@ Vec3 project_knn_quadric(const Points& points, const KdTree& tree, const Vec3& x
 
 std::size_t project_outliers(Points& points, double sigma, double threshold, std::size_t k, int threads) {
   if (!(threshold > 0.0) || !(sigma > 0.0) || k < 6 || points.size() <= k) return 0;
-  // Each point's surface: a Tukey-reweighted quadric over its k nearest others (a stray point would
-  // otherwise hold its own fit), reweighted so that a stray point among them does not bend it, and the
-  // robust scale of its residuals. A fit is sound if
-  // that scale is at most kSound × σ: on smooth ground an output's neighbours lie within a fraction of
-  // σ of their quadric; a crease, a corner, or a neighbourhood of stray points fits worse.
+  // Each point's surface: a quadric over its k nearest others (a stray point would hold a fit that
+  // counted itself), Tukey-reweighted so that a stray point among them does not bend it. It is sound if
+  // three quarters of them lie within kSound × σ of it: on smooth ground a denoised output's points lie
+  // within a fraction of σ of their quadric; a crease, a corner, or a scatter of stray points fits worse.
   constexpr double kSound = 2.0, kCut = 4.0, kSteep = 0.5;
   constexpr int kReweightings = 3;
   const Points in = points;
@@ -163,7 +162,8 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
         LocalQuadric q;
         if (!fit_local_quadric(in, idx, w, std::sqrt(h2), 2, q)) return;
         for (int it = 0; it < kReweightings; ++it) {
-          for (std::size_t m = 0; m < idx.size(); ++m) rw[m] = tukey_biweight(q.residual(in[idx[m]]) / (kCut * sigma), w[m]);
+          for (std::size_t m = 0; m < idx.size(); ++m)
+            rw[m] = tukey_biweight(q.residual(in[idx[m]]) / (kCut * sigma), w[m]);
           LocalQuadric refit;
           if (!fit_local_quadric(in, idx, rw, std::sqrt(h2), 2, refit)) break;
           q = refit;
@@ -214,14 +214,14 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
         for (const Neighbor& n : nn) {
           const Index j = n.index;
           if (!sound[j]) continue;
-          const double off = std::abs(fit[j].residual(in[i]));
-          if ((j != i && n.dist2 <= support[j] * support[j]) || off <= std::max(threshold * sigma, kSteep * std::sqrt(n.dist2)))
-            return;
+          const bool within = j != i && n.dist2 <= support[j] * support[j];
+          if (within || std::abs(fit[j].residual(in[i])) <= std::max(threshold * sigma, kSteep * std::sqrt(n.dist2))) return;
           if (target == in.size() && j != i) target = j;
         }
         if (target == in.size()) return;
         const Vec3 y = fit[target].project(in[i]);
-        points[i] = y.allFinite() && (y - in[target]).norm() <= support[target] ? y : fit[target].project(in[target]);
+        const bool inside = y.allFinite() && (y - in[target]).norm() <= support[target];
+        points[i] = inside ? y : fit[target].project(in[target]);
         moved[i] = 1;
       },
       256);
