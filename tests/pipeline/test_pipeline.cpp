@@ -75,9 +75,13 @@ TEST_CASE("stray points far from the surface end on it (pipeline.outliers)", "[p
     const Vec3 x = Vec3::Constant(-1.3) + 2.6 * rng.uniform3();
     if (std::abs(dist(x)) >= 0.3) cloud.push_back(x);
   }
+  // Under the sanitizers (PCSD_TEST_QUICK) phase I only: the step follows the last phase either way.
+  std::vector<std::string> sets{"noise.sigma=0.02"};
+  if (std::getenv("PCSD_TEST_QUICK")) sets.push_back("pipeline.phases=1");
   RunSummary on_summary, off_summary;
-  const Points on = denoise(small_config({"noise.sigma=0.02", "pipeline.outliers=6"}), Cloud{cloud, {}}, 2, &on_summary);
-  const Points off = denoise(small_config({"noise.sigma=0.02"}), Cloud{cloud, {}}, 2, &off_summary);
+  const Points off = denoise(small_config(sets), Cloud{cloud, {}}, 2, &off_summary);
+  sets.push_back("pipeline.outliers=6");
+  const Points on = denoise(small_config(sets), Cloud{cloud, {}}, 2, &on_summary);
   INFO(on_summary.to_text());
   CHECK(count(on_summary, "outliers_projected") >= 25);
   CHECK(off_summary.find("outliers_projected") == nullptr);  // off by default
