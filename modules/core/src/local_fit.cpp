@@ -199,11 +199,12 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
   // it, or it lies within the support of another point's sound fit, or it sits less steeply than 30°
   // above a fit from that fit's point (off by under half their distance). Near a corner, fits sound over
   // three quarters of their points bend towards the other faces and miss points there by 8-10σ (a cube
-  // at σ = 0.002), but those points lie within their support. Where the sampling is uneven (a CAD model's
-  // long triangles at 0.1% noise), a vertex far from the others lies along its neighbours' fits, missed
-  // by their curvature, not above them. A point that no fit holds, with a sound one among its
-  // neighbours, moves onto the nearest one (where the foot would leave that fit's support, onto the fit's
-  // foot of its own point).
+  // at σ = 0.002), but those points lie within their support. Beyond a rim or across a gap in the
+  // sampling, a point lies along a fit, not above it. A point that no fit holds, with a sound one among
+  // its neighbours, moves onto the nearest one (where the foot would leave that fit's support, onto the
+  // fit's foot of its own point). Sparse corners of coarse models look the same: at 0.1% noise cheese's
+  // lone corner vertices, 9 nearest-point distances from the rest, move (docs/results.md), which is
+  // why pipeline.outliers is off unless asked for.
   std::vector<char> moved(in.size(), 0);
   parallel_for(
       in.size(), threads,
