@@ -147,11 +147,18 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
   std::vector<LocalQuadric> fit(in.size());
   std::vector<double> support(in.size(), 0.0);
   std::vector<char> sound(in.size(), 0);
+  // Each point's k + 1 nearest (itself among them), nearest first, found once for the three passes.
+  const std::size_t row = k + 1;
+  std::vector<Index> near(in.size() * row);
+  std::vector<std::size_t> found(in.size(), 0);
+  auto neighbours = [&](std::size_t j) { return near.begin() + static_cast<std::ptrdiff_t>(j * row); };
   parallel_for(
       in.size(), threads,
       [&](std::size_t j) {
         std::vector<Neighbor> nn;
-        tree.knn(in[j], k + 1, nn);
+        tree.knn(in[j], row, nn);
+        found[j] = nn.size();
+        for (std::size_t m = 0; m < nn.size(); ++m) neighbours(j)[static_cast<std::ptrdiff_t>(m)] = nn[m].index;
         const double h2 = nn.back().dist2;
         if (!(h2 > 0.0)) return;
         std::vector<Index> idx;
@@ -186,11 +193,9 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
       in.size(), threads,
       [&](std::size_t j) {
         if (!sound[j]) return;
-        std::vector<Neighbor> nn;
-        tree.knn(in[j], k + 1, nn);
         std::vector<double> around;
-        for (const Neighbor& n : nn)
-          if (n.index != j) around.push_back(support[n.index]);
+        for (auto n = neighbours(j); n != neighbours(j) + static_cast<std::ptrdiff_t>(found[j]); ++n)
+          if (*n != j) around.push_back(support[*n]);
         compact[j] = support[j] <= 2.0 * median(std::move(around));
       },
       256);
@@ -209,14 +214,13 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
   parallel_for(
       in.size(), threads,
       [&](std::size_t i) {
-        std::vector<Neighbor> nn;
-        tree.knn(in[i], k, nn);
         Index target = static_cast<Index>(in.size());
-        for (const Neighbor& n : nn) {
-          const Index j = n.index;
+        for (auto n = neighbours(i); n != neighbours(i) + static_cast<std::ptrdiff_t>(std::min(found[i], k)); ++n) {
+          const Index j = *n;
           if (!sound[j]) continue;
-          const bool within = j != i && n.dist2 <= support[j] * support[j];
-          if (within || std::abs(fit[j].residual(in[i])) <= std::max(threshold * sigma, kSteep * std::sqrt(n.dist2))) return;
+          const double dist2 = (in[j] - in[i]).squaredNorm();
+          const bool within = j != i && dist2 <= support[j] * support[j];
+          if (within || std::abs(fit[j].residual(in[i])) <= std::max(threshold * sigma, kSteep * std::sqrt(dist2))) return;
           if (target == in.size() && j != i) target = j;
         }
         if (target == in.size()) return;
