@@ -13,7 +13,7 @@ import os
 import shutil
 import sys
 
-ORDER = ["table1_fandisk", "ablations", "noise_sweep", "generalisation", "outliers", "real_scans"]
+ORDER = ["table1_fandisk", "ablations", "noise_sweep", "generalisation", "tuned_baselines", "outliers", "real_scans"]
 NOTES_BEGIN = "<!-- notes: written by hand, carried over by scripts/assemble_results.py -->"
 NOTES_END = "<!-- end of notes -->"
 

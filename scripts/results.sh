@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --with-baselines >&2
-for e in table1_fandisk ablations noise_sweep generalisation outliers real_scans; do
+for e in table1_fandisk ablations noise_sweep generalisation tuned_baselines outliers real_scans; do
   build/pcsd experiment "configs/experiments/$e.yaml" -o "out/experiments/$e"
 done
 /usr/bin/python3 scripts/assemble_results.py out/experiments docs

@@ -76,3 +76,19 @@ TEST_CASE("experiment files are checked strictly, configurations before anything
   CHECK_THROWS_WITH(run(model + "noise: {kinds: [pink]}\n"), Catch::Contains("unknown noise kind 'pink'"));
   CHECK_FALSE(std::filesystem::exists(dir.file("out/results.csv")));
 }
+
+TEST_CASE("every shipped experiment file validates: its configs, sets and grids (--plan)", "[experiments]") {
+  test::TempDir dir;
+  experiments::ExperimentOptions options;
+  options.output = dir.file("out");
+  options.quiet = true;
+  options.plan_only = true;
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PCSD_SOURCE_DIR) + "/configs/experiments")) {
+    INFO(entry.path());
+    CHECK(experiments::run_experiment(entry.path().string(), options) == 0);
+    ++files;
+  }
+  CHECK(files >= 7);
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));  // a plan writes nothing
+}
