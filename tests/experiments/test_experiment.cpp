@@ -1,7 +1,13 @@
 #include "pcsd/experiments/experiment.hpp"
+#include "pcsd/core/denoiser.hpp"
+#include "pcsd/core/registry.hpp"
+#include "pcsd/pipeline/builtins.hpp"
 #include "support/files.hpp"
 
 #include <catch2/catch.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -78,17 +84,32 @@ TEST_CASE("experiment files are checked strictly, configurations before anything
 }
 
 TEST_CASE("every shipped experiment file validates: its configs, sets and grids (--plan)", "[experiments]") {
+  register_builtins();
+  const std::vector<std::string> built = registry<Denoiser>().names();
   test::TempDir dir;
   experiments::ExperimentOptions options;
   options.output = dir.file("out");
   options.quiet = true;
   options.plan_only = true;
-  std::size_t files = 0;
+  std::size_t files = 0, checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(PCSD_SOURCE_DIR) + "/configs/experiments")) {
     INFO(entry.path());
-    CHECK(experiments::run_experiment(entry.path().string(), options) == 0);
     ++files;
+    // The CGAL and PCL baselines are optional: a build without them cannot plan the files that use them.
+    std::string missing;
+    const YAML::Node methods = YAML::LoadFile(entry.path().string())["methods"];
+    for (std::size_t i = 0; methods.IsSequence() && i < methods.size(); ++i)
+      if (const YAML::Node set = methods[i]["set"]; set && set["method"] &&
+          std::find(built.begin(), built.end(), set["method"].as<std::string>()) == built.end())
+        missing = set["method"].as<std::string>();
+    if (!missing.empty()) {
+      WARN(entry.path().string() + ": not checked, this build has no '" + missing + "'");
+      continue;
+    }
+    CHECK(experiments::run_experiment(entry.path().string(), options) == 0);
+    ++checked;
   }
   CHECK(files >= 7);
+  CHECK(checked >= 1);  // ablations.yaml uses no optional baseline
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));  // a plan writes nothing
 }
