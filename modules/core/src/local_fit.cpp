@@ -149,7 +149,7 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
   std::vector<char> sound(in.size(), 0);
   // Each point's k + 1 nearest (itself among them), nearest first, found once for the three passes.
   const std::size_t row = k + 1;
-  std::vector<Index> near(in.size() * row);
+  std::vector<Neighbor> near(in.size() * row);
   std::vector<std::size_t> found(in.size(), 0);
   auto neighbours = [&](std::size_t j) { return near.begin() + static_cast<std::ptrdiff_t>(j * row); };
   parallel_for(
@@ -158,7 +158,7 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
         std::vector<Neighbor> nn;
         tree.knn(in[j], row, nn);
         found[j] = nn.size();
-        for (std::size_t m = 0; m < nn.size(); ++m) neighbours(j)[static_cast<std::ptrdiff_t>(m)] = nn[m].index;
+        std::copy(nn.begin(), nn.end(), neighbours(j));
         const double h2 = nn.back().dist2;
         if (!(h2 > 0.0)) return;
         std::vector<Index> idx;
@@ -195,7 +195,7 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
         if (!sound[j]) return;
         std::vector<double> around;
         for (auto n = neighbours(j); n != neighbours(j) + static_cast<std::ptrdiff_t>(found[j]); ++n)
-          if (*n != j) around.push_back(support[*n]);
+          if (n->index != j) around.push_back(support[n->index]);
         compact[j] = support[j] <= 2.0 * median(std::move(around));
       },
       256);
@@ -216,11 +216,10 @@ std::size_t project_outliers(Points& points, double sigma, double threshold, std
       [&](std::size_t i) {
         Index target = static_cast<Index>(in.size());
         for (auto n = neighbours(i); n != neighbours(i) + static_cast<std::ptrdiff_t>(std::min(found[i], k)); ++n) {
-          const Index j = *n;
+          const Index j = n->index;
           if (!sound[j]) continue;
-          const double dist2 = (in[j] - in[i]).squaredNorm();
-          const bool within = j != i && dist2 <= support[j] * support[j];
-          if (within || std::abs(fit[j].residual(in[i])) <= std::max(threshold * sigma, kSteep * std::sqrt(dist2))) return;
+          const bool within = j != i && n->dist2 <= support[j] * support[j];
+          if (within || std::abs(fit[j].residual(in[i])) <= std::max(threshold * sigma, kSteep * std::sqrt(n->dist2))) return;
           if (target == in.size() && j != i) target = j;
         }
         if (target == in.size()) return;
